@@ -1,0 +1,251 @@
+"""Command line: ``python -m quadfmu run ...`` (one run) and ``python -m quadfmu paper`` (Table 3).
+
+Errors the user can cause (unknown variable, refused value, missing FMU) end with a one-line
+message on stderr and exit status 2, never a traceback.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+from typing import Any, Sequence
+
+from .errors import QuadFmuError
+from .metrics import compute_metrics
+from .names import CONTROLLER_LABELS, CONTROLLERS, PAPER_ISE
+from .paths import default_fmu_dir, repo_root
+from .results import RunResult, dumps, write_csv, write_json
+from .scenarios import SCENARIOS
+from .simulation import ParamChange, RunConfig, run, versions
+
+EXIT_ERROR = 2
+
+
+def controller_id(text: str) -> int:
+    """Parse a controller given by name (cgnftsmc, nftsmc, pdeso, pid) or number 1-4."""
+    key = text.strip().lower()
+    if key in CONTROLLERS:
+        return CONTROLLERS[key]
+    if key.isdigit() and int(key) in CONTROLLER_LABELS:
+        return int(key)
+    raise argparse.ArgumentTypeError(
+        f"unknown controller {text!r}; use {', '.join(CONTROLLERS)} or 1-4"
+    )
+
+
+def controller_key(controller: int) -> str:
+    """The CLI name of a controller number."""
+    return next(k for k, v in CONTROLLERS.items() if v == controller)
+
+
+def assignment(text: str) -> tuple[str, str]:
+    """argparse type for NAME=VALUE."""
+    name, sep, value = text.partition("=")
+    if not sep or not name.strip() or not value.strip():
+        raise argparse.ArgumentTypeError(f"expected NAME=VALUE, got {text!r}")
+    return name.strip(), value.strip()
+
+
+def change(text: str) -> ParamChange:
+    """argparse type for T:NAME=VALUE (a mid-run parameter change at time T)."""
+    when, sep, rest = text.partition(":")
+    try:
+        t = float(when)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected T:NAME=VALUE, got {text!r}") from None
+    if not sep:
+        raise argparse.ArgumentTypeError(f"expected T:NAME=VALUE, got {text!r}")
+    name, value = assignment(rest)
+    return ParamChange(t, name, value)
+
+
+def _common(parser: argparse.ArgumentParser) -> None:
+    """Options shared by every sub-command."""
+    parser.add_argument("--step", type=float, default=1e-3, help="communication step h [s] (1e-3)")
+    parser.add_argument("--stop", type=float, default=None,
+                        help="stop time [s] (default: the scenario's, 40 for paper)")
+    parser.add_argument("--param", type=assignment, action="append", default=[], metavar="NAME=VALUE",
+                        help="set an FMU variable before initialization (repeatable); prefix "
+                             "controller. or plant. when both FMUs have the name")
+    parser.add_argument("--fmu-dir", type=Path, default=None,
+                        help="directory with QuadrotorController.fmu and QuadrotorPlant.fmu "
+                             "(default: target/fmu under the repository root)")
+    parser.add_argument("--out", type=Path, default=None, help="output directory")
+    parser.add_argument("--json", action="store_true",
+                        help="print the results document (metrics, settings, versions) as JSON "
+                             "on stdout and nothing else")
+    parser.add_argument("--no-plots", action="store_true", help="skip the PNG figures")
+    parser.add_argument("--no-csv", action="store_true", help="skip the per-step CSV log")
+    parser.add_argument("--zero-velocity", action="store_true",
+                        help="hold every velocity input of the controller at 0 (sensorless test)")
+    parser.add_argument("--fmu-logging", action="store_true",
+                        help="instantiate the FMUs with loggingOn = true")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argparse parser of ``python -m quadfmu``."""
+    parser = argparse.ArgumentParser(prog="quadfmu", description=__doc__.splitlines()[0])
+    sub = parser.add_subparsers(dest="command", required=True)
+    run_p = sub.add_parser("run", help="one closed-loop run")
+    run_p.add_argument("--controller", type=controller_id, default=1,
+                       help="cgnftsmc|nftsmc|pdeso|pid or 1-4 (default cgnftsmc)")
+    run_p.add_argument("--scenario", choices=sorted(SCENARIOS), default="paper")
+    run_p.add_argument("--change", type=change, action="append", default=[], metavar="T:NAME=VALUE",
+                       help="change a variable mid-run at time T (repeatable)")
+    _common(run_p)
+    paper_p = sub.add_parser("paper", help="all four controllers on the paper scenario vs Table 3")
+    paper_p.add_argument("--jobs", type=int, default=1, help="parallel runs (processes)")
+    _common(paper_p)
+    return parser
+
+
+def _config(args: argparse.Namespace, controller: int, scenario: str,
+            changes: Sequence[ParamChange] = ()) -> RunConfig:
+    """RunConfig from parsed options."""
+    return RunConfig(
+        fmu_dir=args.fmu_dir if args.fmu_dir is not None else default_fmu_dir(),
+        controller=controller, scenario=scenario, step=args.step, stop=args.stop,
+        params=tuple(args.param), changes=tuple(changes), zero_velocity=args.zero_velocity,
+        logging_on=args.fmu_logging, progress=not args.json and sys.stderr.isatty(),
+    )
+
+
+def document(result: RunResult) -> dict[str, Any]:
+    """The results document of one run (what the JSON file holds)."""
+    return {
+        "metrics": compute_metrics(result),
+        "settings": result.settings,
+        "plant_parameters": result.plant_parameters,
+        "events": result.events,
+        "versions": {**versions(), "fmus": result.fmus},
+    }
+
+
+def _write_run(result: RunResult, doc: dict[str, Any], out: Path, stem: str, plots: bool,
+               csv: bool) -> list[str]:
+    """Write CSV, JSON and figures of one run; return the file names."""
+    files = [str(write_json(doc, out / f"{stem}.json"))]
+    if csv:
+        files.append(str(write_csv(result, out / f"{stem}.csv")))
+    if plots:
+        from .plots import plot_run
+
+        title = f"{CONTROLLER_LABELS[result.settings['controller']]} — {result.settings['scenario']}"
+        files += [str(p) for p in plot_run(result, out, stem, title)]
+    return files
+
+
+def cmd_run(args: argparse.Namespace) -> int:
+    """``run``: one closed-loop simulation."""
+    config = _config(args, args.controller, args.scenario, args.change)
+    result = run(config)
+    doc = document(result)
+    out = args.out if args.out is not None else repo_root() / "results" / "run"
+    stem = f"{args.scenario}_{controller_key(args.controller)}"
+    doc["files"] = _write_run(result, doc, out, stem, not args.no_plots, not args.no_csv)
+    if args.json:
+        print(dumps(doc))
+    else:
+        _print_run_summary(doc)
+    return 0
+
+
+def _print_run_summary(doc: dict[str, Any]) -> None:
+    """Human-readable summary of one run."""
+    m, s = doc["metrics"], doc["settings"]
+    print(f"{CONTROLLER_LABELS[s['controller']]} on {s['scenario']}: h = {s['step']} s, "
+          f"stop = {s['stop']} s, {m['samples']} steps")
+    for key in ("ise", "iae", "rms"):
+        print(f"  {key.upper():4s} x {m[key]['x']:.6g}  y {m[key]['y']:.6g}  z {m[key]['z']:.6g}")
+    print(f"  peak tilt {m['peak_tilt_deg']:.3f} deg, peak thrust {m['peak_thrust']:.4g} N")
+    for event in doc["events"]:
+        print(f"  event {event}")
+    print(f"  wrote {', '.join(doc['files'])}")
+
+
+def _paper_job(config: RunConfig, out: str, plots: bool, csv: bool) -> tuple[int, dict[str, Any], RunResult]:
+    """Run one controller of the paper job and write its files (also used in worker processes)."""
+    result = run(config)
+    doc = document(result)
+    stem = controller_key(config.controller)
+    doc["files"] = _write_run(result, doc, Path(out), stem, plots, csv)
+    return config.controller, doc, result
+
+
+def cmd_paper(args: argparse.Namespace) -> int:
+    """``paper``: all four controllers on the paper scenario, ISE table beside Table 3."""
+    out = args.out if args.out is not None else repo_root() / "results" / "paper"
+    configs = [_config(args, c, "paper") for c in (1, 2, 3, 4)]
+    plots, csv = not args.no_plots, not args.no_csv
+    if args.jobs > 1:
+        with ProcessPoolExecutor(max_workers=args.jobs) as pool:
+            futures = [pool.submit(_paper_job, c, str(out), plots, csv) for c in configs]
+            outcomes = [f.result() for f in futures]
+    else:
+        outcomes = [_paper_job(c, str(out), plots, csv) for c in configs]
+    docs = {c: doc for c, doc, _ in outcomes}
+    summary = _paper_summary(docs)
+    if plots:
+        from .plots import plot_comparison
+
+        results = {c: r for c, _, r in outcomes}
+        ise = {c: [docs[c]["metrics"]["ise"][a] for a in "xyz"] for c in docs}
+        summary["files"] = [str(plot_comparison(results, ise, out / "comparison.png", PAPER_ISE))]
+    write_json(summary, out / "summary.json")
+    if args.json:
+        print(dumps(summary))
+    else:
+        print(format_ise_table(summary))
+        print(f"wrote {out}")
+    return 0
+
+
+def _paper_summary(docs: dict[int, dict[str, Any]]) -> dict[str, Any]:
+    """The paper job's summary document (ISE measured and from the paper, per controller)."""
+    any_doc = next(iter(docs.values()))
+    return {
+        "ise": {
+            CONTROLLER_LABELS[c]: {
+                "fmu": docs[c]["metrics"]["ise"],
+                "paper": dict(zip("xyz", PAPER_ISE[c])),
+                "rms": docs[c]["metrics"]["rms"],
+                "peak_tilt_deg": docs[c]["metrics"]["peak_tilt_deg"],
+                "peak_thrust": docs[c]["metrics"]["peak_thrust"],
+            }
+            for c in sorted(docs)
+        },
+        "settings": {k: any_doc["settings"][k] for k in ("scenario", "step", "stop", "n_steps")},
+        "versions": any_doc["versions"],
+    }
+
+
+def format_ise_table(summary: dict[str, Any]) -> str:
+    """The ISE table, measured beside the paper's Table 3."""
+    s = summary["settings"]
+    lines = [
+        f"ISE [m² s] of x, y, z: paper scenario, h = {s['step']} s, t_k in [0, {s['stop']}) "
+        "(rectangle rule), vs paper Table 3",
+        f"{'controller':<10} | {'x (FMU)':>10} {'x (paper)':>10} | {'y (FMU)':>10} {'y (paper)':>10}"
+        f" | {'z (FMU)':>10} {'z (paper)':>10}",
+        "-" * 82,
+    ]
+    for label, row in summary["ise"].items():
+        cells = " | ".join(f"{row['fmu'][a]:>10.4g} {row['paper'][a]:>10.4g}" for a in "xyz")
+        lines.append(f"{label:<10} | {cells}")
+    return "\n".join(lines)
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point; returns the exit status."""
+    args = build_parser().parse_args(argv)
+    try:
+        return cmd_run(args) if args.command == "run" else cmd_paper(args)
+    except (QuadFmuError, FileNotFoundError, ValueError) as err:
+        message = " ".join(str(err).split())
+        print(f"quadfmu: error: {message}", file=sys.stderr)
+        return EXIT_ERROR
+    except KeyboardInterrupt:
+        print("quadfmu: interrupted", file=sys.stderr)
+        return 130

@@ -1,0 +1,160 @@
+"""Performance metrics of a run and the true lumped disturbance the ESOs estimate.
+
+Conventions (stated once, used everywhere):
+
+* Tracking error ``e = reference - measurement`` against the **raw** reference (not the TD output).
+* ``ISE = sum_k e_k² h`` and ``IAE = sum_k |e_k| h`` (rectangle rule) over the logged samples,
+  i.e. every ``t_k = k h`` in [0, stop).
+* ``RMS`` of e over the samples with ``t_k >= 10 s`` (the transient excluded); when stop <= 10 s,
+  over the second half, ``t_k >= stop/2``.
+* Peak tilt = ``max acos(cos phi cos theta)`` (angle between body z and inertial z).
+* Control effort: ``thrust = sum_k (f_k - m g)² h`` [N² s] and
+  ``torque = sum_k (tau_x² + tau_y² + tau_z²) h`` [N² m² s], reported separately (and their sum).
+"""
+
+from __future__ import annotations
+
+from typing import Any, Mapping, Sequence
+
+import numpy as np
+
+from .names import CHANNELS, COMMAND, ESO_DIST, TRUE_LUMPED
+from .results import RunResult
+
+AXES: tuple[str, ...] = ("x", "y", "z")
+
+#: Default ESO comparison window: from 2 s on, excluding ESO_JUMP_WINDOW after each jump time.
+ESO_START = 2.0
+ESO_JUMP_WINDOW = 0.5
+PAPER_JUMPS: tuple[float, ...] = (10.0, 20.0, 30.0)
+
+
+def true_lumped_disturbance(
+    state: np.ndarray, disturbance: np.ndarray, params: Mapping[str, float]
+) -> np.ndarray:
+    """The lumped disturbance D per channel, as the ESOs define it (gravity fed forward).
+
+    ``state`` columns follow ``names.PLANT_OUTPUTS``, ``disturbance`` columns ``names.DISTURBANCE``;
+    ``params`` holds m, Ix, Iy, Iz and the drag coefficients k1..k6.
+    """
+    m, ix, iy, iz = (params[k] for k in ("m", "Ix", "Iy", "Iz"))
+    k = [params[f"k{i}"] for i in range(1, 7)]
+    vx, vy, vz, p, q, r = (state[:, 6 + i] for i in range(6))
+    d = disturbance
+    return np.column_stack(
+        [
+            -k[0] / m * vx + d[:, 0],
+            -k[1] / m * vy + d[:, 1],
+            -k[2] / m * vz + d[:, 2],
+            q * r * (iy - iz) / ix - k[3] / ix * p + d[:, 3],
+            p * r * (iz - ix) / iy - k[4] / iy * q + d[:, 4],
+            p * q * (ix - iy) / iz - k[5] / iz * r + d[:, 5],
+        ]
+    )
+
+
+def tracking_error(result: RunResult) -> np.ndarray:
+    """(N, 3) position error reference - position."""
+    return result.cols(("x_ref", "y_ref", "z_ref")) - result.cols(AXES)
+
+
+def ise(error: np.ndarray, step: float) -> np.ndarray:
+    """Integral of the squared error per column (rectangle rule)."""
+    return np.sum(np.square(error), axis=0) * step
+
+
+def iae(error: np.ndarray, step: float) -> np.ndarray:
+    """Integral of the absolute error per column (rectangle rule)."""
+    return np.sum(np.abs(error), axis=0) * step
+
+
+def rms_start(stop: float, transient: float = 10.0) -> float:
+    """Start of the RMS window: ``transient`` s, or stop/2 when stop <= transient."""
+    return transient if stop > transient else 0.5 * stop
+
+
+def rms(error: np.ndarray, t: np.ndarray, start: float) -> np.ndarray:
+    """RMS per column over samples with t >= start."""
+    window = error[t >= start]
+    if window.size == 0:
+        return np.full(error.shape[1], np.nan)
+    return np.sqrt(np.mean(np.square(window), axis=0))
+
+
+def tilt(phi: np.ndarray, theta: np.ndarray) -> np.ndarray:
+    """Tilt angle acos(cos phi cos theta) of the body z axis from vertical (rad)."""
+    return np.arccos(np.clip(np.cos(phi) * np.cos(theta), -1.0, 1.0))
+
+
+def control_effort(command: np.ndarray, hover_thrust: float, step: float) -> dict[str, float]:
+    """Effort of the (N, 4) command [f, tau_x, tau_y, tau_z] (see the module docstring)."""
+    thrust = float(np.sum(np.square(command[:, 0] - hover_thrust)) * step)
+    torque = float(np.sum(np.square(command[:, 1:4])) * step)
+    return {"thrust": thrust, "torque": torque, "total": thrust + torque}
+
+
+def eso_mask(
+    t: np.ndarray,
+    start: float = ESO_START,
+    jumps: Sequence[float] = PAPER_JUMPS,
+    window: float = ESO_JUMP_WINDOW,
+) -> np.ndarray:
+    """Samples where an ESO is expected to have converged: t >= start, not within window after a jump."""
+    mask = t >= start
+    for jump in jumps:
+        mask &= ~((t >= jump) & (t < jump + window))
+    return mask
+
+
+def eso_errors(result: RunResult, mask: np.ndarray) -> dict[str, dict[str, float]]:
+    """Per channel max |eso.<c>.dist - D.<c>| and its RMS over the masked samples."""
+    est = result.cols(ESO_DIST)[mask]
+    true = result.cols(TRUE_LUMPED)[mask]
+    err = est - true
+    if err.size == 0:
+        return {}
+    return {
+        c: {"max_abs": float(np.max(np.abs(err[:, i]))), "rms": float(np.sqrt(np.mean(err[:, i] ** 2)))}
+        for i, c in enumerate(CHANNELS)
+    }
+
+
+def _per_axis(values: np.ndarray) -> dict[str, float]:
+    """{'x': v0, 'y': v1, 'z': v2}."""
+    return {a: float(v) for a, v in zip(AXES, values)}
+
+
+def compute_metrics(result: RunResult, jumps: Sequence[float] = PAPER_JUMPS) -> dict[str, Any]:
+    """All metrics of a run as a JSON-ready dict."""
+    t, h = result.t, result.step
+    err = tracking_error(result)
+    start = rms_start(result.stop)
+    params = result.plant_parameters
+    command = result.cols(COMMAND)
+    tilt_rad = tilt(result.col("phi"), result.col("theta"))
+    mask = eso_mask(t, jumps=jumps)
+    return {
+        "ise": _per_axis(ise(err, h)),
+        "iae": _per_axis(iae(err, h)),
+        "rms": {**_per_axis(rms(err, t, start)), "window": [start, result.stop]},
+        "max_abs_error": _per_axis(np.max(np.abs(err), axis=0)) if len(err) else {},
+        "peak_tilt_rad": float(np.max(tilt_rad)) if len(t) else float("nan"),
+        "peak_tilt_deg": float(np.degrees(np.max(tilt_rad))) if len(t) else float("nan"),
+        "peak_thrust": float(np.max(command[:, 0])) if len(t) else float("nan"),
+        "control_effort": control_effort(command, params["m"] * params["g"], h),
+        "eso_error": {
+            "window": {"start": ESO_START, "jumps": list(jumps), "excluded_after_jump": ESO_JUMP_WINDOW},
+            "channels": eso_errors(result, mask),
+        },
+        "finite": bool(np.all(np.isfinite(result.data))),
+        "samples": int(len(t)),
+        "definitions": {
+            "error": "reference - position, raw reference",
+            "ise": "sum_k e_k^2 h over t_k = k h in [0, stop)",
+            "iae": "sum_k |e_k| h over t_k in [0, stop)",
+            "rms": "sqrt(mean e_k^2) over t_k >= window[0] (10 s, or stop/2 if stop <= 10)",
+            "peak_tilt": "max acos(cos(phi) cos(theta))",
+            "control_effort": "thrust: sum (f - m g)^2 h [N^2 s]; torque: sum (tau_x^2+tau_y^2+tau_z^2) h",
+        },
+    }
+

@@ -1,0 +1,67 @@
+"""The FMU interface names fixed by SPEC §5 (and the order this package uses them in)."""
+
+from __future__ import annotations
+
+from types import MappingProxyType
+from typing import Mapping
+
+#: The six controller channels, in SPEC order.
+CHANNELS: tuple[str, ...] = ("x", "y", "z", "phi", "theta", "psi")
+
+#: Plant outputs = measured pose and rates (also the controller's measurement inputs).
+POSE: tuple[str, ...] = ("x", "y", "z", "phi", "theta", "psi")
+RATES: tuple[str, ...] = ("vx", "vy", "vz", "phi_dot", "theta_dot", "psi_dot")
+PLANT_OUTPUTS: tuple[str, ...] = POSE + RATES
+
+#: Reference inputs of the controller.
+REFERENCE: tuple[str, ...] = ("x_ref", "y_ref", "z_ref", "psi_ref")
+
+#: Controller inputs in the order the runner sets them: reference, pose, rates.
+CONTROLLER_INPUTS: tuple[str, ...] = REFERENCE + POSE + RATES
+
+#: Force/torque command (controller outputs and plant inputs).
+COMMAND: tuple[str, ...] = ("thrust", "tau_x", "tau_y", "tau_z")
+ROTOR_SPEEDS: tuple[str, ...] = ("omega_1", "omega_2", "omega_3", "omega_4")
+
+#: Disturbance accelerations (plant inputs).
+DISTURBANCE: tuple[str, ...] = tuple(f"d_{c}" for c in CHANNELS)
+
+#: Plant inputs the runner sets every step (force/torque mode).
+PLANT_INPUTS: tuple[str, ...] = COMMAND + DISTURBANCE
+
+ESO_POS: tuple[str, ...] = tuple(f"eso.{c}.pos" for c in CHANNELS)
+ESO_VEL: tuple[str, ...] = tuple(f"eso.{c}.vel" for c in CHANNELS)
+ESO_DIST: tuple[str, ...] = tuple(f"eso.{c}.dist" for c in CHANNELS)
+SLIDING: tuple[str, ...] = tuple(f"s.{c}" for c in CHANNELS)
+
+#: Controller outputs guaranteed by SPEC §5, in the order they are logged.
+CONTROLLER_OUTPUTS: tuple[str, ...] = (
+    COMMAND
+    + ROTOR_SPEEDS
+    + ("phi_d", "theta_d")
+    + tuple(f"eso.{c}.{k}" for c in CHANNELS for k in ("pos", "vel", "dist"))
+    + SLIDING
+)
+
+#: Columns of the true lumped disturbance computed in Python.
+TRUE_LUMPED: tuple[str, ...] = tuple(f"D.{c}" for c in CHANNELS)
+
+#: Plant parameters guaranteed by SPEC §5 (the drag coefficients are looked up separately).
+PLANT_PARAMETERS: tuple[str, ...] = ("m", "g", "Ix", "Iy", "Iz", "l")
+
+#: Controller selector values (SPEC §5).
+CONTROLLERS: Mapping[str, int] = MappingProxyType({"cgnftsmc": 1, "nftsmc": 2, "pdeso": 3, "pid": 4})
+CONTROLLER_LABELS: Mapping[int, str] = MappingProxyType(
+    {1: "CGNFTSMC", 2: "NFTSMC", 3: "PD+ESO", 4: "PID-PID"}
+)
+
+#: Paper Table 3, ISE of x, y, z.
+PAPER_ISE: Mapping[int, tuple[float, float, float]] = MappingProxyType({
+    4: (1.403, 1.124, 14.61),
+    2: (0.8643, 0.7155, 10.41),
+    3: (2.092, 0.8809, 7.115),
+    1: (0.4713, 0.3208, 1.287),
+})
+
+CONTROLLER_FMU = "QuadrotorController"
+PLANT_FMU = "QuadrotorPlant"

@@ -1,0 +1,148 @@
+"""Figures of a run and of a controller comparison (matplotlib, Agg backend, PNG files)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Mapping, Sequence
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from .metrics import tracking_error  # noqa: E402
+from .names import CHANNELS, COMMAND, CONTROLLER_LABELS, ESO_DIST, TRUE_LUMPED  # noqa: E402
+from .results import RunResult  # noqa: E402
+
+#: Plot at most this many points per line (the log may hold 40 000 rows or more).
+MAX_POINTS = 4000
+
+_UNITS = {"x": "m/s²", "y": "m/s²", "z": "m/s²", "phi": "rad/s²", "theta": "rad/s²", "psi": "rad/s²"}
+
+
+def _stride(n: int) -> int:
+    """Decimation stride that keeps at most MAX_POINTS samples."""
+    return max(1, n // MAX_POINTS)
+
+
+def _save(fig: plt.Figure, path: Path) -> Path:
+    """Save and close a figure."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+def plot_trajectory(result: RunResult, path: Path, title: str = "") -> Path:
+    """3-D flown trajectory against the reference."""
+    s = slice(None, None, _stride(len(result)))
+    fig = plt.figure(figsize=(7, 6))
+    ax = fig.add_subplot(projection="3d")
+    ax.plot(result.col("x_ref")[s], result.col("y_ref")[s], result.col("z_ref")[s], "k--", lw=1,
+            label="reference")
+    ax.plot(result.col("x")[s], result.col("y")[s], result.col("z")[s], lw=1.2, label="flown")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.set_zlabel("z [m]")
+    ax.set_title(title or "trajectory")
+    ax.legend()
+    return _save(fig, path)
+
+
+def plot_errors(result: RunResult, path: Path, title: str = "") -> Path:
+    """Per-axis tracking error (reference - position)."""
+    s = slice(None, None, _stride(len(result)))
+    err = tracking_error(result)
+    fig, axes = plt.subplots(3, 1, sharex=True, figsize=(8, 6))
+    for i, (ax, name) in enumerate(zip(axes, ("x", "y", "z"))):
+        ax.plot(result.t[s], err[s, i], lw=1)
+        ax.set_ylabel(f"e_{name} [m]")
+        ax.grid(True, alpha=0.3)
+    axes[0].set_title(title or "tracking error")
+    axes[-1].set_xlabel("t [s]")
+    return _save(fig, path)
+
+
+def plot_controls(result: RunResult, path: Path, title: str = "") -> Path:
+    """Thrust and the three torques."""
+    s = slice(None, None, _stride(len(result)))
+    labels = ("thrust [N]", "tau_x [N·m]", "tau_y [N·m]", "tau_z [N·m]")
+    fig, axes = plt.subplots(4, 1, sharex=True, figsize=(8, 7))
+    for ax, name, label in zip(axes, COMMAND, labels):
+        ax.plot(result.t[s], result.col(name)[s], lw=1)
+        ax.set_ylabel(label)
+        ax.grid(True, alpha=0.3)
+    axes[0].set_title(title or "control inputs")
+    axes[-1].set_xlabel("t [s]")
+    return _save(fig, path)
+
+
+def plot_eso(result: RunResult, path: Path, title: str = "") -> Path:
+    """Each ESO's disturbance estimate against the true lumped disturbance (6 subplots)."""
+    s = slice(None, None, _stride(len(result)))
+    fig, axes = plt.subplots(3, 2, sharex=True, figsize=(10, 7))
+    for ax, c, est, true in zip(axes.T.ravel(), CHANNELS, ESO_DIST, TRUE_LUMPED):
+        ax.plot(result.t[s], result.col(true)[s], "k-", lw=1.4, label="true D")
+        ax.plot(result.t[s], result.col(est)[s], "r--", lw=1, label="ESO estimate")
+        ax.set_ylabel(f"D_{c} [{_UNITS[c]}]")
+        ax.grid(True, alpha=0.3)
+    axes[0, 0].legend(loc="best", fontsize=8)
+    for ax in axes[-1]:
+        ax.set_xlabel("t [s]")
+    fig.suptitle(title or "ESO disturbance estimates")
+    return _save(fig, path)
+
+
+def plot_comparison(
+    results: Mapping[int, RunResult],
+    ise: Mapping[int, Sequence[float]],
+    path: Path,
+    paper: Mapping[int, Sequence[float]] | None = None,
+) -> Path:
+    """Tracking-error norm over time for every controller, and an ISE bar chart (with the paper's)."""
+    fig, (ax_t, ax_b) = plt.subplots(2, 1, figsize=(9, 8))
+    for key, result in results.items():
+        s = slice(None, None, _stride(len(result)))
+        norm = np.linalg.norm(tracking_error(result), axis=1)
+        ax_t.semilogy(result.t[s], np.maximum(norm[s], 1e-6), lw=1, label=CONTROLLER_LABELS[key])
+    ax_t.set_xlabel("t [s]")
+    ax_t.set_ylabel("‖e‖ [m]")
+    ax_t.grid(True, which="both", alpha=0.3)
+    ax_t.legend()
+    _ise_bars(ax_b, ise, paper)
+    return _save(fig, path)
+
+
+def _ise_bars(ax: plt.Axes, ise: Mapping[int, Sequence[float]],
+              paper: Mapping[int, Sequence[float]] | None) -> None:
+    """Grouped ISE bars per axis: measured (solid) and paper (hatched)."""
+    keys = list(ise)
+    width = 0.8 / (len(keys) * (2 if paper else 1))
+    x = np.arange(3)
+    for i, key in enumerate(keys):
+        offset = (i * (2 if paper else 1)) * width
+        bars = ax.bar(x + offset, ise[key], width, label=f"{CONTROLLER_LABELS[key]} (FMU)")
+        if paper and key in paper:
+            ax.bar(x + offset + width, paper[key], width, color=bars.patches[0].get_facecolor(),
+                   alpha=0.45, hatch="//", label=f"{CONTROLLER_LABELS[key]} (paper)")
+    ax.set_xticks(x + 0.4 - width / 2)
+    ax.set_xticklabels(["ISE x", "ISE y", "ISE z"])
+    ax.set_yscale("log")
+    ax.set_ylabel("ISE [m² s]")
+    ax.legend(fontsize=7, ncol=2)
+    ax.grid(True, axis="y", which="both", alpha=0.3)
+
+
+def plot_run(result: RunResult, out_dir: Path, stem: str, title: str = "") -> list[Path]:
+    """All single-run figures, as ``<stem>_<kind>.png`` in ``out_dir``."""
+    out_dir = Path(out_dir)
+    return [
+        plot_trajectory(result, out_dir / f"{stem}_trajectory.png", title),
+        plot_errors(result, out_dir / f"{stem}_errors.png", title),
+        plot_controls(result, out_dir / f"{stem}_controls.png", title),
+        plot_eso(result, out_dir / f"{stem}_eso.png", title),
+    ]

@@ -1,0 +1,97 @@
+"""Metrics and the true lumped disturbance, checked against hand-computed values (no FMU)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from quadfmu import metrics
+from quadfmu.names import CONTROLLER_OUTPUTS, DISTURBANCE, PLANT_OUTPUTS, REFERENCE, TRUE_LUMPED
+from quadfmu.results import RunResult
+
+PARAMS = {"m": 2.0, "g": 9.81, "Ix": 1.25, "Iy": 1.25, "Iz": 2.5, "l": 0.25,
+          "k1": 0.012, "k2": 0.012, "k3": 0.012, "k4": 0.011, "k5": 0.011, "k6": 0.011}
+
+
+def _result(n: int = 4, h: float = 0.5, stop: float = 2.0) -> RunResult:
+    """A synthetic run with every column present (zeros unless set by the test)."""
+    columns = ("t",) + PLANT_OUTPUTS + REFERENCE + CONTROLLER_OUTPUTS + DISTURBANCE + TRUE_LUMPED
+    data = np.zeros((n, len(columns)))
+    data[:, 0] = np.arange(n) * h
+    return RunResult(columns, data, h, stop, plant_parameters=dict(PARAMS))
+
+
+def _set(result: RunResult, name: str, values) -> None:
+    result.data[:, result.columns.index(name)] = values
+
+
+def test_ise_iae_rectangle_rule() -> None:
+    e = np.array([[1.0, 0.0, -2.0], [3.0, 1.0, 0.0]])
+    assert list(metrics.ise(e, 0.1)) == pytest.approx([1.0, 0.1, 0.4])
+    assert list(metrics.iae(e, 0.1)) == pytest.approx([0.4, 0.1, 0.2])
+
+
+def test_rms_window() -> None:
+    assert metrics.rms_start(40.0) == 10.0
+    assert metrics.rms_start(10.0) == 5.0 and metrics.rms_start(4.0) == 2.0
+    t = np.array([9.0, 10.0, 11.0])
+    e = np.array([[100.0], [3.0], [4.0]])
+    assert metrics.rms(e, t, 10.0)[0] == pytest.approx(math.sqrt(12.5))
+
+
+def test_tilt() -> None:
+    assert metrics.tilt(np.array([0.3]), np.array([0.0]))[0] == pytest.approx(0.3)
+    assert metrics.tilt(np.array([0.0]), np.array([-0.2]))[0] == pytest.approx(0.2)
+    both = metrics.tilt(np.array([0.1]), np.array([0.2]))[0]
+    assert both == pytest.approx(math.acos(math.cos(0.1) * math.cos(0.2)))
+
+
+def test_control_effort() -> None:
+    command = np.array([[20.0, 1.0, 0.0, 0.0], [19.62, 0.0, 2.0, -1.0]])
+    eff = metrics.control_effort(command, 2.0 * 9.81, 0.5)
+    assert eff["thrust"] == pytest.approx(((20 - 19.62) ** 2 + 0.0) * 0.5)
+    assert eff["torque"] == pytest.approx((1 + 4 + 1) * 0.5)
+    assert eff["total"] == pytest.approx(eff["thrust"] + eff["torque"])
+
+
+def test_true_lumped_disturbance_by_hand() -> None:
+    state = np.zeros((1, 12))
+    state[0, 6:] = [1.0, -2.0, 0.5, 0.1, 0.2, 0.3]  # vx vy vz p q r
+    dist = np.array([[0.5, 0.0, -2.0, 0.2, 0.2, 0.2]])
+    d = metrics.true_lumped_disturbance(state, dist, PARAMS)[0]
+    assert d[0] == pytest.approx(-0.012 / 2 * 1.0 + 0.5)
+    assert d[1] == pytest.approx(-0.012 / 2 * -2.0)
+    assert d[2] == pytest.approx(-0.012 / 2 * 0.5 - 2.0)  # no -g: gravity is fed forward
+    assert d[3] == pytest.approx(0.2 * 0.3 * (1.25 - 2.5) / 1.25 - 0.011 / 1.25 * 0.1 + 0.2)
+    assert d[4] == pytest.approx(0.1 * 0.3 * (2.5 - 1.25) / 1.25 - 0.011 / 1.25 * 0.2 + 0.2)
+    assert d[5] == pytest.approx(0.1 * 0.2 * 0.0 / 2.5 - 0.011 / 2.5 * 0.3 + 0.2)
+
+
+def test_eso_mask_excludes_start_and_jumps() -> None:
+    t = np.array([0.0, 1.99, 2.0, 9.99, 10.0, 10.49, 10.5, 20.2, 30.6])
+    mask = metrics.eso_mask(t, start=2.0, jumps=(10.0, 20.0, 30.0), window=0.5)
+    assert list(mask) == [False, False, True, True, False, False, True, False, True]
+
+
+def test_compute_metrics_hand_values() -> None:
+    r = _result(n=4, h=0.5, stop=2.0)
+    _set(r, "x_ref", [1.0, 1.0, 1.0, 1.0])
+    _set(r, "x", [0.0, 0.5, 1.0, 1.0])  # e_x = 1, 0.5, 0, 0
+    _set(r, "z_ref", [2.0, 2.0, 2.0, 2.0])
+    _set(r, "z", [2.0, 2.0, 1.0, 3.0])  # e_z = 0, 0, 1, -1
+    _set(r, "thrust", [19.62, 25.0, 19.62, 19.62])
+    _set(r, "phi", [0.0, 0.1, 0.0, 0.0])
+    m = metrics.compute_metrics(r)
+    assert m["ise"]["x"] == pytest.approx((1 + 0.25) * 0.5)
+    assert m["ise"]["y"] == 0.0
+    assert m["ise"]["z"] == pytest.approx(2 * 0.5)
+    assert m["iae"]["x"] == pytest.approx(1.5 * 0.5)
+    assert m["rms"]["window"] == [1.0, 2.0]  # stop <= 10 s: second half, t_k >= 1
+    assert m["rms"]["x"] == pytest.approx(0.0)
+    assert m["rms"]["z"] == pytest.approx(1.0)
+    assert m["peak_thrust"] == 25.0
+    assert m["peak_tilt_rad"] == pytest.approx(0.1)
+    assert m["control_effort"]["thrust"] == pytest.approx((25 - 19.62) ** 2 * 0.5)
+    assert m["finite"] is True and m["samples"] == 4
