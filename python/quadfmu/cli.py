@@ -1,4 +1,4 @@
-"""Command line: ``python -m quadfmu run ...`` (one run) and ``python -m quadfmu paper`` (Table 3).
+"""Command line: ``python -m quadfmu run|paper|crosscheck`` (one run, Table 3, fmpy vs quadsim).
 
 Errors the user can cause (unknown variable, refused value, missing FMU) end with a one-line
 message on stderr and exit status 2, never a traceback.
@@ -7,8 +7,10 @@ message on stderr and exit status 2, never a traceback.
 from __future__ import annotations
 
 import argparse
+import subprocess
 import sys
 from concurrent.futures import ProcessPoolExecutor
+from dataclasses import replace
 from pathlib import Path
 from typing import Any, Sequence
 
@@ -95,6 +97,12 @@ def build_parser() -> argparse.ArgumentParser:
     run_p.add_argument("--change", type=change, action="append", default=[], metavar="T:NAME=VALUE",
                        help="change a variable mid-run at time T (repeatable)")
     _common(run_p)
+    cross_p = sub.add_parser("crosscheck", help="fmpy loop vs the pure-Rust quadsim loop (paper)")
+    cross_p.add_argument("--controller", type=controller_id, default=1,
+                         help="cgnftsmc|nftsmc|pdeso|pid or 1-4 (default cgnftsmc)")
+    cross_p.add_argument("--quadsim", type=Path, default=None,
+                         help="quadsim binary (default target/release/quadsim)")
+    _common(cross_p)
     paper_p = sub.add_parser("paper", help="all four controllers on the paper scenario vs Table 3")
     paper_p.add_argument("--jobs", type=int, default=1, help="parallel runs (processes)")
     _common(paper_p)
@@ -178,6 +186,8 @@ def cmd_paper(args: argparse.Namespace) -> int:
     """``paper``: all four controllers on the paper scenario, ISE table beside Table 3."""
     out = args.out if args.out is not None else repo_root() / "results" / "paper"
     configs = [_config(args, c, "paper") for c in (1, 2, 3, 4)]
+    if args.jobs > 1:  # progress bars of parallel workers would overwrite each other
+        configs = [replace(c, progress=False) for c in configs]
     plots, csv = not args.no_plots, not args.no_csv
     if args.jobs > 1:
         with ProcessPoolExecutor(max_workers=args.jobs) as pool:
@@ -237,11 +247,41 @@ def format_ise_table(summary: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
+def cmd_crosscheck(args: argparse.Namespace) -> int:
+    """``crosscheck``: run the paper scenario through fmpy and quadsim, print the largest gap."""
+    import tempfile
+
+    from .quadsim import compare, run_quadsim
+
+    config = _config(args, args.controller, "paper")
+    result = run(config)
+    with tempfile.TemporaryDirectory() as tmp:
+        rust = run_quadsim(args.controller, config.step, result.stop, Path(tmp) / "quadsim.csv",
+                           zero_velocity=args.zero_velocity, binary=args.quadsim)
+    cmp = compare(result, rust)
+    doc = {"rows": cmp.rows, "max_scaled_diff": cmp.max_abs, "worst_column": cmp.worst_column,
+           "worst_t": cmp.worst_row * config.step, "max": cmp.max_abs_overall}
+    if args.json:
+        print(dumps(doc))
+    else:
+        print(f"{cmp.rows} rows compared; max |fmpy - quadsim| / max(1, |quadsim|) = "
+              f"{cmp.max_abs_overall:.3g} ({cmp.worst_column} at t = {doc['worst_t']:.3f} s)")
+    return 0 if cmp.max_abs_overall <= 1e-9 else 1
+
+
+COMMANDS = {"run": cmd_run, "paper": cmd_paper, "crosscheck": cmd_crosscheck}
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point; returns the exit status."""
     args = build_parser().parse_args(argv)
     try:
-        return cmd_run(args) if args.command == "run" else cmd_paper(args)
+        return COMMANDS[args.command](args)
+    except subprocess.CalledProcessError as err:
+        detail = " ".join((err.stderr or "").split())[-300:]
+        print(f"quadfmu: error: {err.cmd[0]} failed with exit status {err.returncode}: {detail}",
+              file=sys.stderr)
+        return EXIT_ERROR
     except (QuadFmuError, FileNotFoundError, ValueError) as err:
         message = " ".join(str(err).split())
         print(f"quadfmu: error: {message}", file=sys.stderr)

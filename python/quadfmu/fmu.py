@@ -127,8 +127,9 @@ class _LogRouter:
         """The fmi2 logger; must never raise into C."""
         try:
             collector = self._collectors.get(_decode(instance_name))
-            if collector is not None:
-                collector(component, instance_name, status, category, message)
+            targets = [collector] if collector is not None else list(self._collectors.values())
+            for target in targets:  # an unexpected instance name reaches every live instance
+                target(component, instance_name, status, category, message)
         except Exception:  # noqa: BLE001
             pass
 
@@ -143,6 +144,7 @@ class FmuInstance:
     """An extracted and instantiated FMU (use as a context manager)."""
 
     def __init__(self, path: Path, instance_name: str, logging_on: bool = False) -> None:
+        """Read the model description of ``path``; ``logging_on`` enables every log category."""
         self.path = Path(path)
         if not self.path.is_file():
             raise FileNotFoundError(f"FMU not found: {self.path}")
@@ -217,12 +219,24 @@ class FmuInstance:
     def _instantiate(self, slave: FMU2Slave) -> None:
         """fmi2Instantiate with the collecting logger (NULL instance -> FmuError)."""
         try:
-            slave.instantiate(callbacks=_router().callbacks, loggingOn=self.logging_on)
+            slave.instantiate(callbacks=_router().callbacks, loggingOn=True)
         except FMICallException as exc:
             raise self.error("fmi2Instantiate", exc) from None
         except Exception:  # fmpy raises a plain Exception when the instance is NULL
             slave.freeLibrary()
             raise FmuError(self.instance_name, "fmi2Instantiate", 3, self.log.last()) from None
+        categories = self._status_categories()
+        if not self.logging_on and categories:
+            self.call("fmi2SetDebugLogging", slave.setDebugLogging, True, categories)
+
+    def _status_categories(self) -> list[str]:
+        """Declared log categories for non-OK statuses (warnings, discards, errors).
+
+        Logging is always switched on so that refusals (fmi2Discard) come with the FMU's reason;
+        unless ``logging_on`` asks for everything, only these categories are enabled.
+        """
+        declared = [c.name for c in self.model_description.logCategories]
+        return [c for c in declared if c.lower().startswith("logstatus")]
 
     # ----------------------------------------------------------------------- calls
     @property
