@@ -1,0 +1,12 @@
+//! Build script: with the `test-models` feature only, compile the C variadic test logger.
+
+fn main() {
+    println!("cargo:rerun-if-changed=build.rs");
+    #[cfg(feature = "test-models")]
+    {
+        println!("cargo:rerun-if-changed=src/fmi/test_logger.c");
+        cc::Build::new()
+            .file("src/fmi/test_logger.c")
+            .compile("quadfmu_test_logger");
+    }
+}

@@ -1,0 +1,49 @@
+//! Writes `modelDescription/<modelIdentifier>.xml` for every exported model.
+//!
+//! Usage: `cargo run --bin gen-xml [-- --check] [DIR]` (DIR defaults to `modelDescription/` in
+//! the crate root). With `--check`, writes nothing and exits 1 if a file differs.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+fn main() -> ExitCode {
+    let mut check = false;
+    let mut dir = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/modelDescription"));
+    for a in std::env::args().skip(1) {
+        if a == "--check" {
+            check = true;
+        } else {
+            dir = PathBuf::from(a);
+        }
+    }
+    let mut ok = true;
+    for entry in quadrotor_fmu::MODELS {
+        let path = dir.join(format!("{}.xml", entry.model_identifier));
+        let xml = match (entry.model_description)() {
+            Ok(x) => x,
+            Err(e) => {
+                eprintln!("gen-xml: {}: {e}", entry.model_identifier);
+                return ExitCode::FAILURE;
+            }
+        };
+        if check {
+            if std::fs::read_to_string(&path).ok().as_deref() != Some(xml.as_str()) {
+                eprintln!("gen-xml: {} is out of date", path.display());
+                ok = false;
+            }
+        } else if let Err(e) =
+            std::fs::create_dir_all(&dir).and_then(|()| std::fs::write(&path, xml))
+        {
+            eprintln!("gen-xml: writing {}: {e}", path.display());
+            return ExitCode::FAILURE;
+        } else {
+            println!("wrote {}", path.display());
+        }
+    }
+    if ok {
+        ExitCode::SUCCESS
+    } else {
+        eprintln!("gen-xml: run `cargo run --bin gen-xml` to regenerate");
+        ExitCode::FAILURE
+    }
+}

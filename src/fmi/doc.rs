@@ -1,0 +1,68 @@
+//! `documentation/index.html`: the variable table of a model, written with the same XML writer.
+
+use quick_xml::events::{BytesText, Event};
+
+use super::instance::type_name;
+use super::model::Model;
+use super::xml::{causality_attr, check_table, start_value, variability_attr, Xml, XmlError};
+
+/// The HTML documentation page of model `M`.
+pub fn documentation<M: Model>() -> Result<String, XmlError> {
+    check_table::<M>()?;
+    let default = M::default();
+    let mut x = Xml::new();
+    x.event(Event::DocType(BytesText::from_escaped("html")))?;
+    x.start("html", &[("lang", "en")])?;
+    x.start("head", &[])?;
+    x.empty("meta", &[("charset", "utf-8")])?;
+    x.text("title", &[], M::MODEL_IDENTIFIER)?;
+    x.text(
+        "style",
+        &[],
+        "table{border-collapse:collapse}td,th{border:1px solid #999;padding:2px 6px}",
+    )?;
+    x.end("head")?;
+    x.start("body", &[])?;
+    x.text("h1", &[], M::MODEL_IDENTIFIER)?;
+    x.text("p", &[], M::DESCRIPTION)?;
+    x.text(
+        "p",
+        &[],
+        &format!("FMI 2.0 co-simulation, GUID {}", M::GUID),
+    )?;
+    x.start("table", &[])?;
+    x.start("thead", &[])?;
+    x.start("tr", &[])?;
+    for h in [
+        "#",
+        "Name",
+        "Type",
+        "Causality",
+        "Variability",
+        "Unit",
+        "Start",
+        "Description",
+    ] {
+        x.text("th", &[], h)?;
+    }
+    x.end("tr")?;
+    x.end("thead")?;
+    x.start("tbody", &[])?;
+    for v in M::variables() {
+        x.start("tr", &[])?;
+        x.text("td", &[], &v.vr.to_string())?;
+        x.text("td", &[], v.name)?;
+        x.text("td", &[], type_name(&v.access))?;
+        x.text("td", &[], causality_attr(v.causality))?;
+        x.text("td", &[], variability_attr(v.variability))?;
+        x.text("td", &[], v.unit.unwrap_or(""))?;
+        x.text("td", &[], start_value(v, &default).as_deref().unwrap_or(""))?;
+        x.text("td", &[], v.description)?;
+        x.end("tr")?;
+    }
+    x.end("tbody")?;
+    x.end("table")?;
+    x.end("body")?;
+    x.end("html")?;
+    x.finish()
+}

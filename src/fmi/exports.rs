@@ -1,0 +1,882 @@
+//! The exported FMI 2.0 co-simulation C API.
+//!
+//! Every entry point is one call to [`guard`], which checks the instance pointer and the state
+//! table, catches panics (a panic is logged, returns `fmi2Fatal` and leaves the instance in the
+//! `fatal` state, which refuses every further call but `fmi2FreeInstance`), and moves the instance
+//! to the `error` state when a call fails with `fmi2Error`.
+#![allow(non_snake_case, clippy::missing_safety_doc)]
+#![deny(unsafe_op_in_unsafe_fn)]
+
+use core::ffi::{c_char, CStr};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+use super::instance::{Ctx, FmuState, Slave};
+use super::log::Logger;
+use super::registry;
+use super::state::{self as st, Func, State, Status};
+use super::types::*;
+
+/// An instance as seen through `fmi2Component`.
+pub(crate) struct Component {
+    pub(crate) ctx: Ctx,
+    pub(crate) slave: Box<dyn Slave>,
+}
+
+fn panic_message(payload: &(dyn core::any::Any + Send)) -> &str {
+    if let Some(s) = payload.downcast_ref::<&str>() {
+        s
+    } else if let Some(s) = payload.downcast_ref::<String>() {
+        s
+    } else {
+        "(no message)"
+    }
+}
+
+/// Run `body` on the instance `c` as FMI function `f`; see the module documentation.
+///
+/// # Safety
+/// `c` must be NULL or a pointer returned by `fmi2Instantiate` and not yet freed, not used
+/// concurrently from another thread (FMI 2.0 requires calls on one instance to be serialized).
+pub(crate) unsafe fn guard(
+    c: fmi2Component,
+    f: &'static Func,
+    body: impl FnOnce(&mut Component) -> Status,
+) -> fmi2Status {
+    if c.is_null() {
+        return fmi2Status::fmi2Error;
+    }
+    // SAFETY: per this function's contract `c` points to a live `Component` created by
+    // `fmi2Instantiate` (a `Box<Component>`), and no other reference to it exists during the call.
+    let comp = unsafe { &mut *c.cast::<Component>() };
+    comp.ctx.func = f.name;
+    if !f.allowed_in(comp.ctx.state) {
+        let state = comp.ctx.state;
+        comp.ctx.report(
+            Status::Error,
+            format_args!("illegal call sequence: not allowed in state {state:?}"),
+        );
+        if state != State::Fatal {
+            comp.ctx.state = State::Error;
+        }
+        return fmi2Status::fmi2Error;
+    }
+    let status = match catch_unwind(AssertUnwindSafe(|| body(&mut *comp))) {
+        Ok(s) => s,
+        Err(payload) => comp.ctx.report(
+            Status::Fatal,
+            format_args!("panic in the model: {}", panic_message(&*payload)),
+        ),
+    };
+    match status {
+        Status::Fatal => comp.ctx.state = State::Fatal,
+        Status::Error if comp.ctx.state != State::Fatal => comp.ctx.state = State::Error,
+        _ => {}
+    }
+    status.into()
+}
+
+/// A slice from a C array; `None` if `n > 0` and the pointer is NULL.
+///
+/// # Safety
+/// If non-NULL, `p` must point to `n` valid, initialised `T` that outlive `'a`.
+unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
+    if n == 0 {
+        Some(&[])
+    } else if p.is_null() {
+        None
+    } else {
+        // SAFETY: non-NULL and, per this function's contract, valid for `n` elements.
+        Some(unsafe { core::slice::from_raw_parts(p, n) })
+    }
+}
+
+/// A mutable slice from a C array; `None` if `n > 0` and the pointer is NULL.
+///
+/// # Safety
+/// If non-NULL, `p` must point to `n` writable `T`, not aliased, that outlive `'a`.
+unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
+    if n == 0 {
+        Some(&mut [])
+    } else if p.is_null() {
+        None
+    } else {
+        // SAFETY: non-NULL and, per this function's contract, valid and unaliased for `n`.
+        Some(unsafe { core::slice::from_raw_parts_mut(p, n) })
+    }
+}
+
+fn null_arg(ctx: &Ctx, what: &str) -> Status {
+    ctx.report(Status::Error, format_args!("argument {what} is NULL"))
+}
+
+type GetFn<T> = fn(&mut dyn Slave, &mut Ctx, &[u32], &mut [T]) -> Status;
+type SetFn<T> = fn(&mut dyn Slave, &mut Ctx, &[u32], &[T]) -> Status;
+
+impl Component {
+    /// # Safety
+    /// `vr` and `out` must be NULL or valid for `n` elements.
+    unsafe fn get<T>(&mut self, vr: *const u32, n: usize, out: *mut T, g: GetFn<T>) -> Status {
+        // SAFETY: forwarded from this function's contract.
+        let (vr, out) = unsafe { (slice(vr, n), slice_mut(out, n)) };
+        match (vr, out) {
+            (Some(vr), Some(out)) => g(&mut *self.slave, &mut self.ctx, vr, out),
+            (None, _) => null_arg(&self.ctx, "vr[]"),
+            (_, None) => null_arg(&self.ctx, "value[]"),
+        }
+    }
+
+    /// # Safety
+    /// `vr` and `values` must be NULL or valid for `n` elements.
+    unsafe fn set<T>(&mut self, vr: *const u32, n: usize, values: *const T, s: SetFn<T>) -> Status {
+        // SAFETY: forwarded from this function's contract.
+        let (vr, values) = unsafe { (slice(vr, n), slice(values, n)) };
+        match (vr, values) {
+            (Some(vr), Some(values)) => s(&mut *self.slave, &mut self.ctx, vr, values),
+            (None, _) => null_arg(&self.ctx, "vr[]"),
+            (_, None) => null_arg(&self.ctx, "value[]"),
+        }
+    }
+
+    /// String variables do not exist: any value reference is unknown or of another type.
+    ///
+    /// # Safety
+    /// `vr` must be NULL or valid for `n` elements.
+    unsafe fn strings(&mut self, vr: *const u32, n: usize, values_null: bool) -> Status {
+        // SAFETY: forwarded from this function's contract.
+        match unsafe { slice(vr, n) } {
+            None => null_arg(&self.ctx, "vr[]"),
+            Some(_) if values_null && n > 0 => null_arg(&self.ctx, "value[]"),
+            Some([]) => Status::Ok,
+            Some([first, ..]) => self.slave.refuse_string(&self.ctx, *first),
+        }
+    }
+
+    /// # Safety
+    /// `categories` must be NULL or valid for `n` NUL-terminated strings.
+    unsafe fn set_debug_logging(
+        &mut self,
+        on: fmi2Boolean,
+        n: usize,
+        categories: *const fmi2String,
+    ) -> Status {
+        // SAFETY: forwarded from this function's contract.
+        let Some(cats) = (unsafe { slice(categories, n) }) else {
+            return null_arg(&self.ctx, "categories[]");
+        };
+        if cats.iter().any(|p| p.is_null()) {
+            return null_arg(&self.ctx, "categories[i]");
+        }
+        // SAFETY: each pointer is non-NULL and, per this function's contract, NUL-terminated.
+        let names = cats.iter().map(|&p| unsafe { CStr::from_ptr(p) });
+        match self.ctx.logger.set_debug_logging(on != fmi2False, names) {
+            Ok(()) => Status::Ok,
+            Err(e) => self.ctx.report(Status::Error, format_args!("{e}")),
+        }
+    }
+
+    fn setup_experiment(&mut self, start: f64) -> Status {
+        if !start.is_finite() {
+            return self.ctx.report(
+                Status::Error,
+                format_args!("startTime {start} is not finite"),
+            );
+        }
+        self.ctx.time = start;
+        Status::Ok
+    }
+
+    fn enter_initialization_mode(&mut self) -> Status {
+        self.ctx.state = State::InitializationMode;
+        Status::Ok
+    }
+
+    fn exit_initialization_mode(&mut self) -> Status {
+        let s = self.slave.exit_initialization_mode(&mut self.ctx);
+        if s <= Status::Warning {
+            self.ctx.state = State::StepComplete;
+        }
+        s
+    }
+
+    fn terminate(&mut self) -> Status {
+        self.ctx.state = State::Terminated;
+        Status::Ok
+    }
+
+    fn reset(&mut self) -> Status {
+        self.slave.reset();
+        self.ctx.time = 0.0;
+        self.ctx.stale = true;
+        self.ctx.state = State::Instantiated;
+        Status::Ok
+    }
+
+    /// # Safety
+    /// `slot` must be NULL or valid for reads and writes; `*slot` NULL or a live FMU state.
+    unsafe fn get_fmu_state(&mut self, slot: *mut fmi2FMUstate) -> Status {
+        if slot.is_null() {
+            return null_arg(&self.ctx, "FMUstate");
+        }
+        // SAFETY: `slot` is non-NULL and valid per this function's contract.
+        let existing = unsafe { *slot }.cast::<FmuState>();
+        if existing.is_null() {
+            let boxed = Box::new(FmuState(self.slave.snapshot(&self.ctx)));
+            // SAFETY: as above.
+            unsafe { *slot = Box::into_raw(boxed).cast() };
+        } else {
+            // SAFETY: a non-NULL `*slot` is a live FmuState from fmi2GetFMUstate or
+            // fmi2DeSerializeFMUstate, per this function's contract.
+            self.slave
+                .snapshot_into(&self.ctx, unsafe { &mut *existing });
+        }
+        Status::Ok
+    }
+
+    /// # Safety
+    /// `state` must be NULL or a live FMU state.
+    unsafe fn set_fmu_state(&mut self, state: fmi2FMUstate) -> Status {
+        // SAFETY: per this function's contract a non-NULL `state` is a live `FmuState`.
+        match unsafe { state.cast::<FmuState>().as_ref() } {
+            Some(s) => self.slave.restore(&mut self.ctx, s),
+            None => null_arg(&self.ctx, "FMUstate"),
+        }
+    }
+
+    /// # Safety
+    /// `slot` must be NULL or valid; `*slot` NULL or a live FMU state.
+    unsafe fn free_fmu_state(&mut self, slot: *mut fmi2FMUstate) -> Status {
+        if slot.is_null() {
+            return Status::Ok;
+        }
+        // SAFETY: `slot` is valid per this function's contract; a non-NULL `*slot` is a live
+        // `FmuState` that was leaked from a Box, freed here exactly once and then cleared.
+        unsafe {
+            let p = (*slot).cast::<FmuState>();
+            if !p.is_null() {
+                drop(Box::from_raw(p));
+            }
+            *slot = core::ptr::null_mut();
+        }
+        Status::Ok
+    }
+
+    /// # Safety
+    /// `state` must be NULL or a live FMU state.
+    unsafe fn serialized(&mut self, state: fmi2FMUstate) -> Result<Vec<u8>, Status> {
+        // SAFETY: per this function's contract a non-NULL `state` is a live `FmuState`.
+        match unsafe { state.cast::<FmuState>().as_ref() } {
+            Some(s) => self.slave.serialize(&self.ctx, s),
+            None => Err(null_arg(&self.ctx, "FMUstate")),
+        }
+    }
+
+    /// # Safety
+    /// As [`Component::serialized`]; `size` NULL or writable.
+    unsafe fn serialized_size(&mut self, state: fmi2FMUstate, size: *mut usize) -> Status {
+        if size.is_null() {
+            return null_arg(&self.ctx, "size");
+        }
+        // SAFETY: forwarded from this function's contract.
+        match unsafe { self.serialized(state) } {
+            Ok(bytes) => {
+                // SAFETY: `size` is non-NULL and writable per this function's contract.
+                unsafe { *size = bytes.len() };
+                Status::Ok
+            }
+            Err(s) => s,
+        }
+    }
+
+    /// # Safety
+    /// As [`Component::serialized`]; `buf` NULL or writable for `size` bytes.
+    unsafe fn serialize(&mut self, state: fmi2FMUstate, buf: *mut fmi2Byte, size: usize) -> Status {
+        // SAFETY: forwarded from this function's contract.
+        let bytes = match unsafe { self.serialized(state) } {
+            Ok(b) => b,
+            Err(s) => return s,
+        };
+        if bytes.len() != size {
+            return self.ctx.report(
+                Status::Error,
+                format_args!("buffer size {size} != serialized size {}", bytes.len()),
+            );
+        }
+        // SAFETY: `buf` is NULL or writable for `size` bytes per this function's contract.
+        match unsafe { slice_mut(buf.cast::<u8>(), size) } {
+            Some(out) => {
+                out.copy_from_slice(&bytes);
+                Status::Ok
+            }
+            None => null_arg(&self.ctx, "serializedState"),
+        }
+    }
+
+    /// # Safety
+    /// `buf` NULL or readable for `size` bytes; `slot` NULL or valid, `*slot` NULL or live.
+    unsafe fn deserialize(
+        &mut self,
+        buf: *const fmi2Byte,
+        size: usize,
+        slot: *mut fmi2FMUstate,
+    ) -> Status {
+        if slot.is_null() {
+            return null_arg(&self.ctx, "FMUstate");
+        }
+        // SAFETY: forwarded from this function's contract.
+        let Some(bytes) = (unsafe { slice(buf.cast::<u8>(), size) }) else {
+            return null_arg(&self.ctx, "serializedState");
+        };
+        let snapshot = match self.slave.deserialize(&self.ctx, bytes) {
+            Ok(s) => s,
+            Err(s) => return s,
+        };
+        // SAFETY: `slot` is valid per this function's contract; a non-NULL `*slot` is a live
+        // FmuState whose content is replaced in place.
+        unsafe {
+            match (*slot).cast::<FmuState>().as_mut() {
+                Some(existing) => existing.0 = snapshot,
+                None => *slot = Box::into_raw(Box::new(FmuState(snapshot))).cast(),
+            }
+        }
+        Status::Ok
+    }
+
+    fn unsupported(&self, what: &str) -> Status {
+        self.ctx
+            .report(Status::Error, format_args!("not supported: {what}"))
+    }
+
+    /// # Safety
+    /// `value` must be NULL or writable.
+    unsafe fn write_status<T>(&self, value: *mut T, v: Option<T>, kind: fmi2StatusKind) -> Status {
+        let Some(v) = v else {
+            return self.ctx.report(
+                Status::Error,
+                format_args!(
+                    "status kind {kind} is not available (the FMU never returns fmi2Pending)"
+                ),
+            );
+        };
+        if value.is_null() {
+            return null_arg(&self.ctx, "value");
+        }
+        // SAFETY: non-NULL and writable per this function's contract.
+        unsafe { value.write(v) };
+        Status::Ok
+    }
+}
+
+/// `fmi2Instantiate` body: never panics across the boundary, NULL on any failure.
+///
+/// # Safety
+/// Pointer arguments must be NULL or valid as the FMI 2.0 standard requires.
+unsafe fn instantiate(
+    name: fmi2String,
+    fmu_type: fmi2Type,
+    guid: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    const F: &str = "fmi2Instantiate";
+    // SAFETY: per this function's contract `functions` is NULL or valid.
+    let Some(callbacks) = (unsafe { functions.as_ref() }) else {
+        return core::ptr::null_mut();
+    };
+    let name_c = if name.is_null() {
+        c""
+    } else {
+        // SAFETY: non-NULL and NUL-terminated per this function's contract.
+        unsafe { CStr::from_ptr(name) }
+    };
+    let Some(logger) = Logger::new(callbacks, name_c, logging_on != fmi2False) else {
+        return core::ptr::null_mut();
+    };
+    let result = catch_unwind(AssertUnwindSafe(|| {
+        if name.is_null() || name_c.is_empty() {
+            logger.log(
+                Status::Error,
+                F,
+                format_args!("instanceName must be a non-empty string"),
+            );
+            return None;
+        }
+        if fmu_type != fmi2CoSimulation {
+            logger.log(
+                Status::Error,
+                F,
+                format_args!("fmuType {fmu_type} is not supported (co-simulation only)"),
+            );
+            return None;
+        }
+        if guid.is_null() {
+            logger.log(Status::Error, F, format_args!("fmuGUID is NULL"));
+            return None;
+        }
+        // SAFETY: non-NULL and NUL-terminated per this function's contract.
+        let guid = unsafe { CStr::from_ptr(guid) };
+        let Some(entry) = registry::find_by_guid(guid.to_bytes()) else {
+            logger.log(
+                Status::Error,
+                F,
+                format_args!(
+                    "no model with GUID {:?} in this binary",
+                    guid.to_string_lossy()
+                ),
+            );
+            return None;
+        };
+        Some(((entry.new_slave)(), entry))
+    }));
+    match result {
+        Ok(Some((slave, entry))) => {
+            let ctx = Ctx::new(logger);
+            ctx.logger.log(
+                Status::Ok,
+                F,
+                format_args!("instantiated model {}", entry.model_identifier),
+            );
+            Box::into_raw(Box::new(Component { ctx, slave })).cast()
+        }
+        Ok(None) => core::ptr::null_mut(),
+        Err(payload) => {
+            logger.log(
+                Status::Fatal,
+                F,
+                format_args!("panic: {}", panic_message(&*payload)),
+            );
+            core::ptr::null_mut()
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The C API. Each function forwards to `guard` (or `instantiate`); the SAFETY arguments are
+// the caller's obligations under the FMI 2.0 standard, passed on unchanged.
+// ---------------------------------------------------------------------------------------------
+
+#[no_mangle]
+pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+    fmi2TypesPlatform.as_ptr()
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2GetVersion() -> *const c_char {
+    fmi2Version.as_ptr()
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetDebugLogging(
+    c: fmi2Component,
+    loggingOn: fmi2Boolean,
+    nCategories: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    // SAFETY: the master's FMI obligations on `c` and `categories`.
+    unsafe {
+        guard(c, &st::SET_DEBUG_LOGGING, |i| {
+            i.set_debug_logging(loggingOn, nCategories, categories)
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Instantiate(
+    instanceName: fmi2String,
+    fmuType: fmi2Type,
+    fmuGUID: fmi2String,
+    _fmuResourceLocation: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    loggingOn: fmi2Boolean,
+) -> fmi2Component {
+    // SAFETY: the master's FMI obligations on the string and callback pointers.
+    unsafe { instantiate(instanceName, fmuType, fmuGUID, functions, loggingOn) }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+    // SAFETY: `c` is NULL or a live instance. When the guard lets the call through, the Box made
+    // by fmi2Instantiate is dropped after the guard's borrow has ended; the master does not use
+    // `c` afterwards.
+    unsafe {
+        if guard(c, &st::FREE_INSTANCE, |_| Status::Ok) == fmi2Status::fmi2OK {
+            drop(Box::from_raw(c.cast::<Component>()));
+        }
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetupExperiment(
+    c: fmi2Component,
+    _toleranceDefined: fmi2Boolean,
+    _tolerance: fmi2Real,
+    startTime: fmi2Real,
+    _stopTimeDefined: fmi2Boolean,
+    _stopTime: fmi2Real,
+) -> fmi2Status {
+    // SAFETY: the master's FMI obligations on `c`.
+    unsafe { guard(c, &st::SETUP_EXPERIMENT, |i| i.setup_experiment(startTime)) }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+    // SAFETY: the master's FMI obligations on `c`.
+    unsafe {
+        guard(
+            c,
+            &st::ENTER_INITIALIZATION_MODE,
+            Component::enter_initialization_mode,
+        )
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+    // SAFETY: the master's FMI obligations on `c`.
+    unsafe {
+        guard(
+            c,
+            &st::EXIT_INITIALIZATION_MODE,
+            Component::exit_initialization_mode,
+        )
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
+    // SAFETY: the master's FMI obligations on `c`.
+    unsafe { guard(c, &st::TERMINATE, Component::terminate) }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
+    // SAFETY: the master's FMI obligations on `c`.
+    unsafe { guard(c, &st::RESET, Component::reset) }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    // SAFETY: the master's FMI obligations on `c`, `vr` and `value`.
+    unsafe {
+        guard(c, &st::GET_REAL, |i| {
+            i.get(vr, nvr, value, |s, x, r, o| s.get_real(x, r, o))
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    // SAFETY: the master's FMI obligations on `c`, `vr` and `value`.
+    unsafe {
+        guard(c, &st::GET_INTEGER, |i| {
+            i.get(vr, nvr, value, |s, x, r, o| s.get_integer(x, r, o))
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    // SAFETY: the master's FMI obligations on `c`, `vr` and `value`.
+    unsafe {
+        guard(c, &st::GET_BOOLEAN, |i| {
+            i.get(vr, nvr, value, |s, x, r, o| s.get_boolean(x, r, o))
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    // SAFETY: the master's FMI obligations on `c` and `vr`; `value` is only checked for NULL.
+    unsafe { guard(c, &st::GET_STRING, |i| i.strings(vr, nvr, value.is_null())) }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    // SAFETY: the master's FMI obligations on `c`, `vr` and `value`.
+    unsafe {
+        guard(c, &st::SET_REAL, |i| {
+            i.set(vr, nvr, value, |s, x, r, v| s.set_real(x, r, v))
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Integer,
+) -> fmi2Status {
+    // SAFETY: the master's FMI obligations on `c`, `vr` and `value`.
+    unsafe {
+        guard(c, &st::SET_INTEGER, |i| {
+            i.set(vr, nvr, value, |s, x, r, v| s.set_integer(x, r, v))
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Boolean,
+) -> fmi2Status {
+    // SAFETY: the master's FMI obligations on `c`, `vr` and `value`.
+    unsafe {
+        guard(c, &st::SET_BOOLEAN, |i| {
+            i.set(vr, nvr, value, |s, x, r, v| s.set_boolean(x, r, v))
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2String,
+) -> fmi2Status {
+    // SAFETY: the master's FMI obligations on `c` and `vr`; `value` is only checked for NULL.
+    unsafe { guard(c, &st::SET_STRING, |i| i.strings(vr, nvr, value.is_null())) }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetFMUstate(
+    c: fmi2Component,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
+    // SAFETY: the master's FMI obligations on `c` and `FMUstate`.
+    unsafe { guard(c, &st::GET_FMU_STATE, |i| i.get_fmu_state(FMUstate)) }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
+    // SAFETY: the master's FMI obligations on `c` and `FMUstate`.
+    unsafe { guard(c, &st::SET_FMU_STATE, |i| i.set_fmu_state(FMUstate)) }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeFMUstate(
+    c: fmi2Component,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
+    // SAFETY: the master's FMI obligations on `c` and `FMUstate`.
+    unsafe { guard(c, &st::FREE_FMU_STATE, |i| i.free_fmu_state(FMUstate)) }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+    c: fmi2Component,
+    FMUstate: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
+    // SAFETY: the master's FMI obligations on `c`, `FMUstate` and `size`.
+    unsafe {
+        guard(c, &st::SERIALIZED_FMU_STATE_SIZE, |i| {
+            i.serialized_size(FMUstate, size)
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializeFMUstate(
+    c: fmi2Component,
+    FMUstate: fmi2FMUstate,
+    serializedState: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
+    // SAFETY: the master's FMI obligations on `c`, `FMUstate` and `serializedState`.
+    unsafe {
+        guard(c, &st::SERIALIZE_FMU_STATE, |i| {
+            i.serialize(FMUstate, serializedState, size)
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+    c: fmi2Component,
+    serializedState: *const fmi2Byte,
+    size: usize,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
+    // SAFETY: the master's FMI obligations on `c`, `serializedState` and `FMUstate`.
+    unsafe {
+        guard(c, &st::DESERIALIZE_FMU_STATE, |i| {
+            i.deserialize(serializedState, size, FMUstate)
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+    c: fmi2Component,
+    _vUnknown_ref: *const fmi2ValueReference,
+    _nUnknown: usize,
+    _vKnown_ref: *const fmi2ValueReference,
+    _nKnown: usize,
+    _dvKnown: *const fmi2Real,
+    _dvUnknown: *mut fmi2Real,
+) -> fmi2Status {
+    // SAFETY: the master's FMI obligations on `c`; the arrays are not accessed.
+    unsafe {
+        guard(c, &st::GET_DIRECTIONAL_DERIVATIVE, |i| {
+            i.unsupported("directional derivatives (providesDirectionalDerivative=false)")
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _nvr: usize,
+    _order: *const fmi2Integer,
+    _value: *const fmi2Real,
+) -> fmi2Status {
+    // SAFETY: the master's FMI obligations on `c`; the arrays are not accessed.
+    unsafe {
+        guard(c, &st::SET_REAL_INPUT_DERIVATIVES, |i| {
+            i.unsupported("input derivatives (canInterpolateInputs=false)")
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _nvr: usize,
+    _order: *const fmi2Integer,
+    _value: *mut fmi2Real,
+) -> fmi2Status {
+    // SAFETY: the master's FMI obligations on `c`; the arrays are not accessed.
+    unsafe {
+        guard(c, &st::GET_REAL_OUTPUT_DERIVATIVES, |i| {
+            i.unsupported("output derivatives (maxOutputDerivativeOrder=0)")
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DoStep(
+    c: fmi2Component,
+    currentCommunicationPoint: fmi2Real,
+    communicationStepSize: fmi2Real,
+    _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+) -> fmi2Status {
+    // SAFETY: the master's FMI obligations on `c`.
+    unsafe {
+        guard(c, &st::DO_STEP, |i| {
+            i.slave
+                .do_step(&mut i.ctx, currentCommunicationPoint, communicationStepSize)
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
+    // SAFETY: the master's FMI obligations on `c`. Only allowed in stepInProgress, which this
+    // FMU never enters (fmi2DoStep never returns fmi2Pending), so the guard always refuses it.
+    unsafe {
+        guard(c, &st::CANCEL_STEP, |i| {
+            i.unsupported("fmi2CancelStep without a pending step")
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Status,
+) -> fmi2Status {
+    // SAFETY: the master's FMI obligations on `c` and `value`.
+    unsafe { guard(c, &st::GET_STATUS, |i| i.write_status(value, None, s)) }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetRealStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    // SAFETY: the master's FMI obligations on `c` and `value`.
+    unsafe {
+        guard(c, &st::GET_REAL_STATUS, |i| {
+            i.write_status(
+                value,
+                (s == fmi2LastSuccessfulTime).then_some(i.ctx.time),
+                s,
+            )
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetIntegerStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    // SAFETY: the master's FMI obligations on `c` and `value`.
+    unsafe {
+        guard(c, &st::GET_INTEGER_STATUS, |i| {
+            i.write_status(value, None, s)
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetBooleanStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    // SAFETY: the master's FMI obligations on `c` and `value`.
+    unsafe {
+        guard(c, &st::GET_BOOLEAN_STATUS, |i| {
+            i.write_status(value, (s == fmi2Terminated).then_some(fmi2False), s)
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetStringStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    // SAFETY: the master's FMI obligations on `c` and `value`.
+    unsafe {
+        guard(c, &st::GET_STRING_STATUS, |i| {
+            i.write_status(value, None, s)
+        })
+    }
+}

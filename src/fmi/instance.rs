@@ -1,0 +1,472 @@
+//! One FMU instance: the glue state ([`Ctx`]) and the model behind an object-safe [`Slave`]
+//! interface, implemented once, generically, for every `M: Model` by [`ModelSlave`].
+//!
+//! Nothing here allocates, looks names up or formats strings on the success path of
+//! `fmi2DoStep`, `fmi2Get*` and `fmi2Set*`; only error paths do.
+
+use core::any::Any;
+use core::fmt;
+
+use serde::{Deserialize, Serialize};
+
+use super::log::Logger;
+use super::model::{Access, Causality, Model, Variability, Variable};
+use super::serial::{self, SerialError};
+use super::state::{State, Status};
+use super::types::{fmi2Boolean, fmi2Integer};
+
+/// Glue state of an instance, independent of the model type.
+pub(crate) struct Ctx {
+    pub state: State,
+    /// Internal time: the next expected communication point.
+    pub time: f64,
+    /// Inputs or parameters changed (or a step was taken) since outputs were last computed.
+    pub stale: bool,
+    /// The FMI function being executed, for log messages.
+    pub func: &'static str,
+    pub logger: Logger,
+}
+
+impl Ctx {
+    pub(crate) fn new(logger: Logger) -> Self {
+        Ctx {
+            state: State::Instantiated,
+            time: 0.0,
+            stale: true,
+            func: "",
+            logger,
+        }
+    }
+
+    /// Log `message` with `status` under the current function and return `status`.
+    pub(crate) fn report(&self, status: Status, message: fmt::Arguments<'_>) -> Status {
+        self.logger.log(status, self.func, message);
+        status
+    }
+}
+
+/// An opaque `fmi2FMUstate`: a boxed snapshot of some model's instance.
+pub(crate) struct FmuState(pub(crate) Box<dyn Any>);
+
+/// What an FMU state holds: the model and the glue state.
+#[derive(Clone, Serialize, Deserialize)]
+#[serde(bound = "M: Model")]
+struct Snapshot<M> {
+    model: M,
+    time: f64,
+    state: State,
+    stale: bool,
+}
+
+/// The model-specific half of an instance, as called by the C entry points.
+pub(crate) trait Slave {
+    fn reset(&mut self);
+    fn exit_initialization_mode(&mut self, ctx: &mut Ctx) -> Status;
+    fn get_real(&mut self, ctx: &mut Ctx, vr: &[u32], out: &mut [f64]) -> Status;
+    fn get_integer(&mut self, ctx: &mut Ctx, vr: &[u32], out: &mut [fmi2Integer]) -> Status;
+    fn get_boolean(&mut self, ctx: &mut Ctx, vr: &[u32], out: &mut [fmi2Boolean]) -> Status;
+    fn set_real(&mut self, ctx: &mut Ctx, vr: &[u32], values: &[f64]) -> Status;
+    fn set_integer(&mut self, ctx: &mut Ctx, vr: &[u32], values: &[fmi2Integer]) -> Status;
+    fn set_boolean(&mut self, ctx: &mut Ctx, vr: &[u32], values: &[fmi2Boolean]) -> Status;
+    /// Refuse a String access to `vr` (the models have no String variables).
+    fn refuse_string(&self, ctx: &Ctx, vr: u32) -> Status;
+    fn do_step(&mut self, ctx: &mut Ctx, t: f64, h: f64) -> Status;
+    fn snapshot(&self, ctx: &Ctx) -> Box<dyn Any>;
+    /// Overwrite `slot` with a snapshot, reusing its allocation when it holds this model's type.
+    fn snapshot_into(&self, ctx: &Ctx, slot: &mut FmuState);
+    fn restore(&mut self, ctx: &mut Ctx, state: &FmuState) -> Status;
+    fn serialize(&self, ctx: &Ctx, state: &FmuState) -> Result<Vec<u8>, Status>;
+    fn deserialize(&self, ctx: &Ctx, bytes: &[u8]) -> Result<Box<dyn Any>, Status>;
+}
+
+/// The generic glue for model `M`.
+pub(crate) struct ModelSlave<M: Model> {
+    pub model: M,
+}
+
+impl<M: Model> ModelSlave<M> {
+    pub(crate) fn boxed() -> Box<dyn Slave> {
+        Box::new(ModelSlave {
+            model: M::default(),
+        })
+    }
+}
+
+/// A value type of the FMI C API and how to reach it in an [`Access`].
+trait Scalar: Copy + fmt::Display + 'static {
+    type C: Copy;
+    const NAME: &'static str;
+    #[allow(clippy::type_complexity)]
+    fn access<M>(a: &Access<M>) -> Option<(fn(&M) -> Self, Option<fn(&mut M, Self)>)>;
+    fn from_c(c: Self::C) -> Self;
+    fn to_c(self) -> Self::C;
+    fn is_finite(self) -> bool;
+}
+
+impl Scalar for f64 {
+    type C = f64;
+    const NAME: &'static str = "Real";
+    fn access<M>(a: &Access<M>) -> Option<(fn(&M) -> f64, Option<fn(&mut M, f64)>)> {
+        match *a {
+            Access::Real { get, set } => Some((get, set)),
+            _ => None,
+        }
+    }
+    fn from_c(c: f64) -> f64 {
+        c
+    }
+    fn to_c(self) -> f64 {
+        self
+    }
+    fn is_finite(self) -> bool {
+        f64::is_finite(self)
+    }
+}
+
+impl Scalar for i32 {
+    type C = fmi2Integer;
+    const NAME: &'static str = "Integer";
+    fn access<M>(a: &Access<M>) -> Option<(fn(&M) -> i32, Option<fn(&mut M, i32)>)> {
+        match *a {
+            Access::Integer { get, set } => Some((get, set)),
+            _ => None,
+        }
+    }
+    fn from_c(c: fmi2Integer) -> i32 {
+        c
+    }
+    fn to_c(self) -> fmi2Integer {
+        self
+    }
+    fn is_finite(self) -> bool {
+        true
+    }
+}
+
+impl Scalar for bool {
+    type C = fmi2Boolean;
+    const NAME: &'static str = "Boolean";
+    fn access<M>(a: &Access<M>) -> Option<(fn(&M) -> bool, Option<fn(&mut M, bool)>)> {
+        match *a {
+            Access::Boolean { get, set } => Some((get, set)),
+            _ => None,
+        }
+    }
+    fn from_c(c: fmi2Boolean) -> bool {
+        c != 0
+    }
+    fn to_c(self) -> fmi2Boolean {
+        fmi2Boolean::from(self)
+    }
+    fn is_finite(self) -> bool {
+        true
+    }
+}
+
+/// The FMI type name of a variable.
+pub(crate) fn type_name<M>(a: &Access<M>) -> &'static str {
+    match a {
+        Access::Real { .. } => "Real",
+        Access::Integer { .. } => "Integer",
+        Access::Boolean { .. } => "Boolean",
+    }
+}
+
+fn causality_name(c: Causality) -> &'static str {
+    match c {
+        Causality::Parameter => "parameter",
+        Causality::CalculatedParameter => "calculatedParameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+        Causality::Local => "local",
+    }
+}
+
+/// Why `var` may not be set in `state`, if it may not (FMI 2.0 section 4.2.4).
+fn set_refusal<M>(var: &Variable<M>, state: State) -> Option<&'static str> {
+    match (var.causality, var.variability) {
+        (_, Variability::Constant) => Some("constants cannot be set"),
+        (Causality::Input, _) => None,
+        (Causality::Parameter, Variability::Tunable) => None,
+        (Causality::Parameter, _) => match state {
+            State::Instantiated | State::InitializationMode => None,
+            _ => Some("fixed parameters can only be set before fmi2ExitInitializationMode"),
+        },
+        (Causality::Output | Causality::CalculatedParameter | Causality::Local, _) => {
+            Some("only inputs and parameters can be set")
+        }
+    }
+}
+
+fn lookup<M: Model>(ctx: &Ctx, vr: u32) -> Result<&'static Variable<M>, Status> {
+    match M::variables().get(vr as usize) {
+        Some(v) => Ok(v),
+        None => Err(ctx.report(
+            Status::Error,
+            format_args!(
+                "unknown value reference {vr} (model {})",
+                M::MODEL_IDENTIFIER
+            ),
+        )),
+    }
+}
+
+fn mismatch<M>(ctx: &Ctx, var: &Variable<M>, expected: &str) -> Status {
+    ctx.report(
+        Status::Error,
+        format_args!(
+            "variable {} (value reference {}) is of type {}, not {expected}",
+            var.name,
+            var.vr,
+            type_name(&var.access)
+        ),
+    )
+}
+
+impl<M: Model> ModelSlave<M> {
+    fn refresh_outputs(&mut self, ctx: &mut Ctx) -> Status {
+        if ctx.stale {
+            if let Err(e) = self.model.update_outputs() {
+                return ctx.report(Status::Error, format_args!("computing outputs failed: {e}"));
+            }
+            ctx.stale = false;
+        }
+        Status::Ok
+    }
+
+    fn get<T: Scalar>(&mut self, ctx: &mut Ctx, vr: &[u32], out: &mut [T::C]) -> Status {
+        if vr.is_empty() {
+            return Status::Ok;
+        }
+        let s = self.refresh_outputs(ctx);
+        if s != Status::Ok {
+            return s;
+        }
+        for (&r, o) in vr.iter().zip(out.iter_mut()) {
+            let var = match lookup::<M>(ctx, r) {
+                Ok(v) => v,
+                Err(s) => return s,
+            };
+            let Some((get, _)) = T::access(&var.access) else {
+                return mismatch(ctx, var, T::NAME);
+            };
+            let v = get(&self.model);
+            if !v.is_finite() && var.causality == Causality::Output {
+                return ctx.report(
+                    Status::Error,
+                    format_args!("output {} is not finite ({v})", var.name),
+                );
+            }
+            *o = v.to_c();
+        }
+        Status::Ok
+    }
+
+    fn set<T: Scalar>(&mut self, ctx: &mut Ctx, vr: &[u32], values: &[T::C]) -> Status {
+        let mut worst = Status::Ok;
+        for (&r, &c) in vr.iter().zip(values.iter()) {
+            let var = match lookup::<M>(ctx, r) {
+                Ok(v) => v,
+                Err(s) => return s,
+            };
+            let Some((get, set)) = T::access(&var.access) else {
+                return mismatch(ctx, var, T::NAME);
+            };
+            if let Some(reason) = set_refusal(var, ctx.state) {
+                return ctx.report(
+                    Status::Error,
+                    format_args!(
+                        "cannot set {} {} (value reference {r}): {reason}",
+                        causality_name(var.causality),
+                        var.name
+                    ),
+                );
+            }
+            let Some(set) = set else {
+                return ctx.report(
+                    Status::Error,
+                    format_args!("variable {} has no setter", var.name),
+                );
+            };
+            let v = T::from_c(c);
+            if !v.is_finite() {
+                worst = worst.max(ctx.report(
+                    Status::Discard,
+                    format_args!("{}: value {v} is not finite; not stored", var.name),
+                ));
+                continue;
+            }
+            ctx.stale = true;
+            let validate = var.causality == Causality::Parameter
+                && !matches!(ctx.state, State::Instantiated | State::InitializationMode);
+            if !validate {
+                set(&mut self.model, v);
+                continue;
+            }
+            let old = get(&self.model);
+            set(&mut self.model, v);
+            if let Err(e) = self.model.apply_parameters() {
+                set(&mut self.model, old);
+                if let Err(e2) = self.model.apply_parameters() {
+                    return ctx.report(
+                        Status::Error,
+                        format_args!(
+                            "{}: value {v} refused ({e}) and restoring {old} failed: {e2}",
+                            var.name
+                        ),
+                    );
+                }
+                worst = worst.max(ctx.report(
+                    Status::Discard,
+                    format_args!("{}: value {v} refused, {old} kept: {e}", var.name),
+                ));
+            }
+        }
+        worst
+    }
+
+    fn snap(&self, ctx: &Ctx) -> Snapshot<M> {
+        Snapshot {
+            model: self.model.clone(),
+            time: ctx.time,
+            state: ctx.state,
+            stale: ctx.stale,
+        }
+    }
+
+    fn foreign(ctx: &Ctx) -> Status {
+        ctx.report(
+            Status::Error,
+            format_args!(
+                "the FMU state does not belong to model {}",
+                M::MODEL_IDENTIFIER
+            ),
+        )
+    }
+}
+
+impl<M: Model> Slave for ModelSlave<M> {
+    fn reset(&mut self) {
+        self.model = M::default();
+    }
+
+    fn exit_initialization_mode(&mut self, ctx: &mut Ctx) -> Status {
+        ctx.stale = true;
+        match self.model.apply_parameters() {
+            Ok(()) => Status::Ok,
+            Err(e) => ctx.report(Status::Error, format_args!("invalid start values: {e}")),
+        }
+    }
+
+    fn get_real(&mut self, ctx: &mut Ctx, vr: &[u32], out: &mut [f64]) -> Status {
+        self.get::<f64>(ctx, vr, out)
+    }
+    fn get_integer(&mut self, ctx: &mut Ctx, vr: &[u32], out: &mut [fmi2Integer]) -> Status {
+        self.get::<i32>(ctx, vr, out)
+    }
+    fn get_boolean(&mut self, ctx: &mut Ctx, vr: &[u32], out: &mut [fmi2Boolean]) -> Status {
+        self.get::<bool>(ctx, vr, out)
+    }
+    fn set_real(&mut self, ctx: &mut Ctx, vr: &[u32], values: &[f64]) -> Status {
+        self.set::<f64>(ctx, vr, values)
+    }
+    fn set_integer(&mut self, ctx: &mut Ctx, vr: &[u32], values: &[fmi2Integer]) -> Status {
+        self.set::<i32>(ctx, vr, values)
+    }
+    fn set_boolean(&mut self, ctx: &mut Ctx, vr: &[u32], values: &[fmi2Boolean]) -> Status {
+        self.set::<bool>(ctx, vr, values)
+    }
+
+    fn refuse_string(&self, ctx: &Ctx, vr: u32) -> Status {
+        match lookup::<M>(ctx, vr) {
+            Ok(var) => mismatch(ctx, var, "String"),
+            Err(s) => s,
+        }
+    }
+
+    fn do_step(&mut self, ctx: &mut Ctx, t: f64, h: f64) -> Status {
+        let valid_h = h > 0.0 && h.is_finite();
+        if !valid_h {
+            return ctx.report(
+                Status::Error,
+                format_args!("communication step size must be positive and finite, got {h}"),
+            );
+        }
+        let tol = 1e-9 * ctx.time.abs().max(1.0);
+        let in_sync = (t - ctx.time).abs() <= tol;
+        if !in_sync {
+            return ctx.report(
+                Status::Error,
+                format_args!(
+                    "currentCommunicationPoint {t} does not match the FMU time {}",
+                    ctx.time
+                ),
+            );
+        }
+        ctx.stale = true;
+        match self.model.do_step(t, h) {
+            Ok(()) => {
+                ctx.time = t + h;
+                Status::Ok
+            }
+            Err(e) => ctx.report(Status::Error, format_args!("step from t = {t} failed: {e}")),
+        }
+    }
+
+    fn snapshot(&self, ctx: &Ctx) -> Box<dyn Any> {
+        Box::new(self.snap(ctx))
+    }
+
+    fn snapshot_into(&self, ctx: &Ctx, slot: &mut FmuState) {
+        match slot.0.downcast_mut::<Snapshot<M>>() {
+            Some(s) => {
+                s.model.clone_from(&self.model);
+                s.time = ctx.time;
+                s.state = ctx.state;
+                s.stale = ctx.stale;
+            }
+            None => slot.0 = self.snapshot(ctx),
+        }
+    }
+
+    fn restore(&mut self, ctx: &mut Ctx, state: &FmuState) -> Status {
+        let Some(s) = state.0.downcast_ref::<Snapshot<M>>() else {
+            return Self::foreign(ctx);
+        };
+        self.model.clone_from(&s.model);
+        ctx.time = s.time;
+        ctx.state = s.state;
+        ctx.stale = s.stale;
+        Status::Ok
+    }
+
+    fn serialize(&self, ctx: &Ctx, state: &FmuState) -> Result<Vec<u8>, Status> {
+        let Some(s) = state.0.downcast_ref::<Snapshot<M>>() else {
+            return Err(Self::foreign(ctx));
+        };
+        match postcard::to_allocvec(s) {
+            Ok(payload) => Ok(serial::encode(M::GUID, &payload)),
+            Err(e) => Err(ctx.report(
+                Status::Error,
+                format_args!("serializing the state failed: {e}"),
+            )),
+        }
+    }
+
+    fn deserialize(&self, ctx: &Ctx, bytes: &[u8]) -> Result<Box<dyn Any>, Status> {
+        let decoded = serial::decode(M::GUID, bytes).and_then(|payload| {
+            match postcard::take_from_bytes::<Snapshot<M>>(payload) {
+                Ok((s, [])) => Ok(s),
+                Ok((_, rest)) => Err(SerialError::Payload(format!(
+                    "{} trailing bytes",
+                    rest.len()
+                ))),
+                Err(e) => Err(SerialError::Payload(e.to_string())),
+            }
+        });
+        match decoded {
+            Ok(s) => Ok(Box::new(s)),
+            Err(e) => Err(ctx.report(Status::Error, format_args!("{e}"))),
+        }
+    }
+}

@@ -1,0 +1,66 @@
+//! The registry of exported models: one cdylib serves every model in it, dispatching on the GUID
+//! passed to `fmi2Instantiate`. The list itself is the [`export_fmus!`](crate::export_fmus)
+//! invocation in `src/lib.rs`.
+
+use super::instance::{ModelSlave, Slave};
+use super::model::Model;
+use super::{doc, xml};
+
+/// Everything the glue, the XML generator and the packager need to know about one model.
+pub struct ModelEntry {
+    pub model_identifier: &'static str,
+    pub guid: &'static str,
+    pub description: &'static str,
+    pub(crate) new_slave: fn() -> Box<dyn Slave>,
+    /// Generates `modelDescription.xml`.
+    pub model_description: fn() -> Result<String, xml::XmlError>,
+    /// Generates `documentation/index.html`.
+    pub documentation: fn() -> Result<String, xml::XmlError>,
+}
+
+impl ModelEntry {
+    /// The entry for model `M`.
+    pub const fn of<M: Model>() -> ModelEntry {
+        ModelEntry {
+            model_identifier: M::MODEL_IDENTIFIER,
+            guid: M::GUID,
+            description: M::DESCRIPTION,
+            new_slave: ModelSlave::<M>::boxed,
+            model_description: xml::model_description::<M>,
+            documentation: doc::documentation::<M>,
+        }
+    }
+}
+
+/// Declare the models this library exports as FMUs, in one list:
+/// `export_fmus!(crate::models::Controller, crate::models::Plant);`
+/// defines `pub static MODELS: &[ModelEntry]`.
+#[macro_export]
+macro_rules! export_fmus {
+    ($($model:ty),* $(,)?) => {
+        /// The models this library exports (packaged as FMUs by `./build-fmu`).
+        pub static MODELS: &[$crate::fmi::ModelEntry] =
+            &[$($crate::fmi::ModelEntry::of::<$model>()),*];
+    };
+}
+
+/// Every model `fmi2Instantiate` can create: the shipped ones and, with the `test-models`
+/// feature, the test models.
+pub fn all_models() -> impl Iterator<Item = &'static ModelEntry> {
+    crate::MODELS.iter().chain(test_models().iter())
+}
+
+#[cfg(feature = "test-models")]
+fn test_models() -> &'static [ModelEntry] {
+    super::test_models::TEST_MODELS
+}
+
+#[cfg(not(feature = "test-models"))]
+fn test_models() -> &'static [ModelEntry] {
+    &[]
+}
+
+/// The model with this GUID.
+pub fn find_by_guid(guid: &[u8]) -> Option<&'static ModelEntry> {
+    all_models().find(|e| e.guid.as_bytes() == guid)
+}

@@ -1,0 +1,370 @@
+//! `modelDescription.xml` generated from a model's variable table with quick-xml's writer.
+//!
+//! The output is deterministic (no generation date). Container elements that would be empty are
+//! omitted, as the FMI 2.0 schema requires at least one child in each.
+
+use core::fmt;
+
+use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, BytesText, Event};
+use quick_xml::Writer;
+
+use super::instance::type_name;
+use super::log::LOG_CATEGORIES;
+use super::model::{Access, Causality, Dependencies, Model, Variability, Variable};
+use super::units;
+
+/// Default experiment of every exported model.
+pub const START_TIME: f64 = 0.0;
+pub const STOP_TIME: f64 = 40.0;
+pub const STEP_SIZE: f64 = 1e-3;
+
+/// A variable table that cannot be described, or a writer failure.
+#[derive(Debug)]
+pub struct XmlError(pub String);
+
+impl fmt::Display for XmlError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for XmlError {}
+
+impl From<std::io::Error> for XmlError {
+    fn from(e: std::io::Error) -> Self {
+        XmlError(format!("XML writer: {e}"))
+    }
+}
+
+/// A thin layer over quick-xml's [`Writer`].
+pub(crate) struct Xml {
+    w: Writer<Vec<u8>>,
+}
+
+impl Xml {
+    pub(crate) fn new() -> Self {
+        Xml {
+            w: Writer::new_with_indent(Vec::new(), b' ', 2),
+        }
+    }
+
+    fn element<'a>(name: &'a str, attrs: &[(&str, &str)]) -> BytesStart<'a> {
+        let mut e = BytesStart::new(name);
+        for &a in attrs {
+            e.push_attribute(a);
+        }
+        e
+    }
+
+    pub(crate) fn event(&mut self, e: Event<'_>) -> Result<(), XmlError> {
+        Ok(self.w.write_event(e)?)
+    }
+
+    pub(crate) fn decl(&mut self) -> Result<(), XmlError> {
+        self.event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))
+    }
+
+    pub(crate) fn start(&mut self, name: &str, attrs: &[(&str, &str)]) -> Result<(), XmlError> {
+        self.event(Event::Start(Self::element(name, attrs)))
+    }
+
+    pub(crate) fn end(&mut self, name: &str) -> Result<(), XmlError> {
+        self.event(Event::End(BytesEnd::new(name)))
+    }
+
+    pub(crate) fn empty(&mut self, name: &str, attrs: &[(&str, &str)]) -> Result<(), XmlError> {
+        self.event(Event::Empty(Self::element(name, attrs)))
+    }
+
+    /// `<name attrs>text</name>` (also for empty text, as HTML needs).
+    pub(crate) fn text(
+        &mut self,
+        name: &str,
+        attrs: &[(&str, &str)],
+        text: &str,
+    ) -> Result<(), XmlError> {
+        self.w
+            .create_element(name)
+            .with_attributes(attrs.iter().copied())
+            .write_text_content(BytesText::new(text))?;
+        Ok(())
+    }
+
+    pub(crate) fn finish(self) -> Result<String, XmlError> {
+        let mut bytes = self.w.into_inner();
+        bytes.push(b'\n');
+        String::from_utf8(bytes).map_err(|e| XmlError(format!("XML writer produced {e}")))
+    }
+}
+
+pub(crate) fn causality_attr(c: Causality) -> &'static str {
+    match c {
+        Causality::Parameter => "parameter",
+        Causality::CalculatedParameter => "calculatedParameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+        Causality::Local => "local",
+    }
+}
+
+pub(crate) fn variability_attr(v: Variability) -> &'static str {
+    match v {
+        Variability::Constant => "constant",
+        Variability::Fixed => "fixed",
+        Variability::Tunable => "tunable",
+        Variability::Discrete => "discrete",
+        Variability::Continuous => "continuous",
+    }
+}
+
+/// The `initial` attribute the glue declares (None: no attribute, as for inputs).
+pub(crate) fn initial_attr<M>(v: &Variable<M>) -> Option<&'static str> {
+    match (v.causality, v.variability) {
+        (Causality::Input, _) => None,
+        (_, Variability::Constant) | (Causality::Parameter, _) => Some("exact"),
+        _ => Some("calculated"),
+    }
+}
+
+/// The start value of `v` on `M::default()`, if the XML declares one.
+pub(crate) fn start_value<M: Model>(v: &Variable<M>, default: &M) -> Option<String> {
+    if initial_attr(v) != Some("exact") && v.causality != Causality::Input {
+        return None;
+    }
+    Some(match v.access {
+        Access::Real { get, .. } => format!("{}", get(default)),
+        Access::Integer { get, .. } => format!("{}", get(default)),
+        Access::Boolean { get, .. } => format!("{}", get(default)),
+    })
+}
+
+/// Check the variable table against the contract and the FMI 2.0 rules the XML relies on.
+pub fn check_table<M: Model>() -> Result<(), XmlError> {
+    let vars = M::variables();
+    let default = M::default();
+    let err = |v: &Variable<M>, m: &str| {
+        Err(XmlError(format!(
+            "{}: {}: {m}",
+            M::MODEL_IDENTIFIER,
+            v.name
+        )))
+    };
+    for (i, v) in vars.iter().enumerate() {
+        if v.vr as usize != i {
+            return err(v, &format!("value reference {} at table index {i}", v.vr));
+        }
+        if v.name.is_empty() || v.name.chars().any(|c| c.is_whitespace() || c == '"') {
+            return err(v, "invalid name");
+        }
+        if vars[..i].iter().any(|o| o.name == v.name) {
+            return err(v, "duplicate name");
+        }
+        let real = matches!(v.access, Access::Real { .. });
+        let ok = match (v.causality, v.variability) {
+            (_, Variability::Continuous) if !real => false,
+            (Causality::Parameter | Causality::CalculatedParameter, var) => {
+                matches!(var, Variability::Fixed | Variability::Tunable)
+            }
+            (Causality::Input, var) => {
+                matches!(var, Variability::Discrete | Variability::Continuous)
+            }
+            (Causality::Output, var) => !matches!(var, Variability::Fixed | Variability::Tunable),
+            (Causality::Local, _) => true,
+        };
+        if !ok {
+            return err(v, "invalid causality/variability combination");
+        }
+        let has_setter = match v.access {
+            Access::Real { set, .. } => set.is_some(),
+            Access::Integer { set, .. } => set.is_some(),
+            Access::Boolean { set, .. } => set.is_some(),
+        };
+        if matches!(v.causality, Causality::Parameter | Causality::Input) && !has_setter {
+            return err(v, "parameters and inputs need a setter");
+        }
+        if let Access::Real { get, .. } = v.access {
+            if start_value(v, &default).is_some() && !get(&default).is_finite() {
+                return err(v, "start value is not finite");
+            }
+        }
+        if let Some(u) = v.unit {
+            if !real {
+                return err(v, "only Real variables have units");
+            }
+            units::base_unit(u)
+                .map_err(|e| XmlError(format!("{}: {}: {e}", M::MODEL_IDENTIFIER, v.name)))?;
+        }
+        if let Dependencies::Inputs(deps) = v.dependencies {
+            for &d in deps {
+                match vars.get(d as usize) {
+                    Some(dv) if dv.causality == Causality::Input => {}
+                    _ => return err(v, &format!("dependency {d} is not an input")),
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
+fn index_list(idx: impl Iterator<Item = usize>) -> String {
+    let v: Vec<String> = idx.map(|i| (i + 1).to_string()).collect();
+    v.join(" ")
+}
+
+/// `modelDescription.xml` of model `M`.
+pub fn model_description<M: Model>() -> Result<String, XmlError> {
+    check_table::<M>()?;
+    let vars = M::variables();
+    let default = M::default();
+    let mut x = Xml::new();
+    x.decl()?;
+    let generation_tool = concat!("quadrotor-fmu ", env!("CARGO_PKG_VERSION"));
+    let copyright = concat!("Copyright (c) ", env!("CARGO_PKG_AUTHORS"));
+    x.start(
+        "fmiModelDescription",
+        &[
+            ("fmiVersion", "2.0"),
+            ("modelName", M::MODEL_IDENTIFIER),
+            ("guid", M::GUID),
+            ("description", M::DESCRIPTION),
+            ("author", env!("CARGO_PKG_AUTHORS")),
+            ("version", env!("CARGO_PKG_VERSION")),
+            ("copyright", copyright),
+            ("license", env!("CARGO_PKG_LICENSE")),
+            ("generationTool", generation_tool),
+            ("variableNamingConvention", "structured"),
+            ("numberOfEventIndicators", "0"),
+        ],
+    )?;
+    x.empty(
+        "CoSimulation",
+        &[
+            ("modelIdentifier", M::MODEL_IDENTIFIER),
+            ("needsExecutionTool", "false"),
+            ("canHandleVariableCommunicationStepSize", "true"),
+            ("canInterpolateInputs", "false"),
+            ("maxOutputDerivativeOrder", "0"),
+            ("canRunAsynchronuously", "false"),
+            ("canBeInstantiatedOnlyOncePerProcess", "false"),
+            ("canNotUseMemoryManagementFunctions", "true"),
+            ("canGetAndSetFMUstate", "true"),
+            ("canSerializeFMUstate", "true"),
+            ("providesDirectionalDerivative", "false"),
+        ],
+    )?;
+
+    let mut unit_names: Vec<&str> = vars.iter().filter_map(|v| v.unit).collect();
+    unit_names.sort_unstable();
+    unit_names.dedup();
+    if !unit_names.is_empty() {
+        x.start("UnitDefinitions", &[])?;
+        for u in unit_names {
+            let base = units::base_unit(u).map_err(XmlError)?;
+            let exps: Vec<(&str, String)> = base
+                .attributes()
+                .into_iter()
+                .map(|(k, e)| (k, e.to_string()))
+                .collect();
+            if exps.is_empty() {
+                x.empty("Unit", &[("name", u)])?;
+            } else {
+                x.start("Unit", &[("name", u)])?;
+                let attrs: Vec<(&str, &str)> = exps.iter().map(|(k, e)| (*k, e.as_str())).collect();
+                x.empty("BaseUnit", &attrs)?;
+                x.end("Unit")?;
+            }
+        }
+        x.end("UnitDefinitions")?;
+    }
+
+    x.start("LogCategories", &[])?;
+    for (name, description, _) in LOG_CATEGORIES {
+        x.empty("Category", &[("name", name), ("description", description)])?;
+    }
+    x.end("LogCategories")?;
+
+    let (start, stop, step) = (
+        START_TIME.to_string(),
+        STOP_TIME.to_string(),
+        STEP_SIZE.to_string(),
+    );
+    x.empty(
+        "DefaultExperiment",
+        &[
+            ("startTime", &start),
+            ("stopTime", &stop),
+            ("stepSize", &step),
+        ],
+    )?;
+
+    x.start("ModelVariables", &[])?;
+    for v in vars {
+        let vr = v.vr.to_string();
+        let mut attrs: Vec<(&str, &str)> = vec![("name", v.name), ("valueReference", &vr)];
+        if !v.description.is_empty() {
+            attrs.push(("description", v.description));
+        }
+        attrs.push(("causality", causality_attr(v.causality)));
+        attrs.push(("variability", variability_attr(v.variability)));
+        if let Some(initial) = initial_attr(v) {
+            attrs.push(("initial", initial));
+        }
+        x.start("ScalarVariable", &attrs)?;
+        let start = start_value(v, &default);
+        let mut type_attrs: Vec<(&str, &str)> = Vec::new();
+        if let Some(u) = v.unit {
+            type_attrs.push(("unit", u));
+        }
+        if let Some(s) = &start {
+            type_attrs.push(("start", s));
+        }
+        x.empty(type_name(&v.access), &type_attrs)?;
+        x.end("ScalarVariable")?;
+    }
+    x.end("ModelVariables")?;
+
+    let inputs: Vec<usize> = (0..vars.len())
+        .filter(|&i| vars[i].causality == Causality::Input)
+        .collect();
+    let outputs: Vec<usize> = (0..vars.len())
+        .filter(|&i| vars[i].causality == Causality::Output)
+        .collect();
+    let initial_unknowns: Vec<usize> = (0..vars.len())
+        .filter(|&i| {
+            let v = &vars[i];
+            (v.causality == Causality::Output && initial_attr(v) == Some("calculated"))
+                || v.causality == Causality::CalculatedParameter
+        })
+        .collect();
+    x.start("ModelStructure", &[])?;
+    if !outputs.is_empty() {
+        x.start("Outputs", &[])?;
+        for &i in &outputs {
+            let index = (i + 1).to_string();
+            let deps = match vars[i].dependencies {
+                Dependencies::NoInputs => String::new(),
+                Dependencies::AllInputs => index_list(inputs.iter().copied()),
+                Dependencies::Inputs(vrs) => {
+                    let mut idx: Vec<usize> = vrs.iter().map(|&r| r as usize).collect();
+                    idx.sort_unstable();
+                    idx.dedup();
+                    index_list(idx.into_iter())
+                }
+            };
+            x.empty("Unknown", &[("index", &index), ("dependencies", &deps)])?;
+        }
+        x.end("Outputs")?;
+    }
+    if !initial_unknowns.is_empty() {
+        x.start("InitialUnknowns", &[])?;
+        for &i in &initial_unknowns {
+            let index = (i + 1).to_string();
+            // No `dependencies` attribute: depends on all knowns (parameters and inputs).
+            x.empty("Unknown", &[("index", &index)])?;
+        }
+        x.end("InitialUnknowns")?;
+    }
+    x.end("ModelStructure")?;
+    x.end("fmiModelDescription")?;
+    x.finish()
+}
