@@ -1,0 +1,114 @@
+//! The contract between the FMI 2.0 glue and a model.
+//!
+//! A model is a plain Rust value holding *all* of its state (so `fmi2GetFMUstate` is a clone and
+//! serialization is serde). It declares every FMI variable exactly once, in the table returned by
+//! [`Model::variables`]: value reference, name, causality, variability, unit, description and the
+//! getter/setter. The start value of a variable is what its getter returns on `M::default()`, so
+//! it is not written twice. `modelDescription.xml` is generated from this table.
+
+use serde::{de::DeserializeOwned, Serialize};
+
+/// FMI 2.0 causality.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    CalculatedParameter,
+    Input,
+    Output,
+    Local,
+}
+
+/// FMI 2.0 variability.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Variability {
+    Constant,
+    Fixed,
+    Tunable,
+    Discrete,
+    Continuous,
+}
+
+/// Which inputs an output depends on (ModelStructure `dependencies`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Dependencies {
+    /// Depends on no input (e.g. a plant output that is its state at the communication point).
+    NoInputs,
+    /// Depends on every input of the model (direct feedthrough).
+    AllInputs,
+    /// Depends on the inputs with these value references.
+    Inputs(&'static [u32]),
+}
+
+/// Typed access to the variable's value inside the model.
+pub enum Access<M: 'static> {
+    Real {
+        get: fn(&M) -> f64,
+        set: Option<fn(&mut M, f64)>,
+    },
+    Integer {
+        get: fn(&M) -> i32,
+        set: Option<fn(&mut M, i32)>,
+    },
+    Boolean {
+        get: fn(&M) -> bool,
+        set: Option<fn(&mut M, bool)>,
+    },
+}
+
+/// One FMI variable, declared once.
+pub struct Variable<M: 'static> {
+    /// Value reference. In the table, `variables()[i].vr == i`, so lookup is an index.
+    pub vr: u32,
+    pub name: &'static str,
+    pub causality: Causality,
+    pub variability: Variability,
+    /// SI unit name (declared in UnitDefinitions), if any.
+    pub unit: Option<&'static str>,
+    pub description: &'static str,
+    /// Only meaningful for outputs.
+    pub dependencies: Dependencies,
+    pub access: Access<M>,
+}
+
+/// An error a model reports; the glue logs it and maps it to a status.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ModelError {
+    /// The offending variable's name, when there is one.
+    pub variable: Option<&'static str>,
+    /// Human-readable reason (the rule that was broken).
+    pub message: String,
+}
+
+impl core::fmt::Display for ModelError {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match self.variable {
+            Some(v) => write!(f, "{v}: {}", self.message),
+            None => f.write_str(&self.message),
+        }
+    }
+}
+
+/// A co-simulation model the glue can export.
+pub trait Model: Default + Clone + Serialize + DeserializeOwned + 'static {
+    /// modelIdentifier (= FMU file stem, = shared library name).
+    const MODEL_IDENTIFIER: &'static str;
+    /// Fixed GUID literal, checked at `fmi2Instantiate`.
+    const GUID: &'static str;
+    /// One-line model description for the XML.
+    const DESCRIPTION: &'static str;
+
+    /// The variable table; `variables()[i].vr == i`.
+    fn variables() -> &'static [Variable<Self>];
+
+    /// Validate every parameter and rebuild derived quantities. Called at
+    /// `fmi2ExitInitializationMode` (error → `fmi2Error`) and after a tunable parameter is set
+    /// while stepping (error → the glue restores the old value and returns `fmi2Discard`).
+    fn apply_parameters(&mut self) -> Result<(), ModelError>;
+
+    /// Recompute outputs from the current inputs and state (direct feedthrough). The glue calls it
+    /// before a `fmi2Get*` when an input or parameter changed since the last call or step.
+    fn update_outputs(&mut self) -> Result<(), ModelError>;
+
+    /// Advance the model from `t` to `t + h`.
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(), ModelError>;
+}
