@@ -1,0 +1,80 @@
+//! Closed loop, pure Rust, 1 ms, the paper scenario (SPEC §4).
+
+use quadcore::sim::{run_paper, RunOptions, RunResult};
+use quadcore::{ControllerKind, ControllerParams, PlantParams};
+
+fn run(kind: ControllerKind, zero_velocity: bool) -> RunResult {
+    run_paper(
+        ControllerParams {
+            kind,
+            ..Default::default()
+        },
+        PlantParams::default(),
+        RunOptions {
+            zero_velocity,
+            ..Default::default()
+        },
+    )
+}
+
+#[test]
+fn all_four_controllers_stay_bounded_for_40_s() {
+    for kind in [
+        ControllerKind::Cgnftsmc,
+        ControllerKind::Nftsmc,
+        ControllerKind::PdEso,
+        ControllerKind::PidPid,
+    ] {
+        let r = run(kind, false);
+        assert_eq!(r.samples.len(), 40_000);
+        let finite = r
+            .samples
+            .iter()
+            .all(|s| s.plant.iter().all(|v| v.is_finite()) && s.output.thrust.is_finite());
+        assert!(finite, "{kind:?} produced a non-finite value");
+        // The start is 2 m below the helix; bounded means never further than 3 m from it, and
+        // within 1 m over the last 30 s.
+        assert!(
+            r.max_abs_error() < 3.0,
+            "{kind:?}: max |e| {}",
+            r.max_abs_error()
+        );
+        let late = r
+            .samples
+            .iter()
+            .filter(|s| s.t >= 10.0)
+            .flat_map(|s| (0..3).map(move |i| (s.reference.pos[i] - s.plant[i]).abs()))
+            .fold(0.0, f64::max);
+        assert!(late < 1.0, "{kind:?}: late max |e| {late}");
+        // tilt stays well below 90°
+        let tilt = r
+            .samples
+            .iter()
+            .map(|s| (s.plant[3].cos() * s.plant[4].cos()).acos())
+            .fold(0.0, f64::max);
+        assert!(tilt < 1.4, "{kind:?}: tilt {tilt}");
+    }
+}
+
+#[test]
+fn cgnftsmc_tracks_within_2_cm_rms_after_the_transient() {
+    let r = run(ControllerKind::Cgnftsmc, false);
+    let rms = r.rms(10.0, 40.0);
+    for (axis, v) in ["x", "y", "z"].iter().zip(rms) {
+        assert!(v <= 0.02, "RMS {axis} = {v} m");
+    }
+}
+
+#[test]
+fn cgnftsmc_never_reads_the_velocity_measurements() {
+    let a = run(ControllerKind::Cgnftsmc, false);
+    let b = run(ControllerKind::Cgnftsmc, true);
+    // Bit-identical trajectories.
+    for (sa, sb) in a.samples.iter().zip(&b.samples) {
+        assert_eq!(sa.plant, sb.plant, "t = {}", sa.t);
+    }
+    // ...while a law that does read them is changed by the zeroing.
+    let c = run(ControllerKind::PidPid, false);
+    let d = run(ControllerKind::PidPid, true);
+    assert_ne!(c.samples[1000].plant, d.samples[1000].plant);
+}
