@@ -6,6 +6,7 @@ use std::ffi::CString;
 
 pub use quadrotor_fmu::fmi::exports::*;
 pub use quadrotor_fmu::fmi::model::Model;
+#[allow(unused_imports)]
 pub use quadrotor_fmu::fmi::test_models::{Echo, Integrator};
 pub use quadrotor_fmu::fmi::testing::{Record, TestLogger};
 pub use quadrotor_fmu::fmi::types::*;
