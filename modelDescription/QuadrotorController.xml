@@ -1,0 +1,697 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="QuadrotorController" guid="{8c4e1d2a-6b3f-4a5e-9c7d-1f2e3a4b5c6d}" description="Composite global non-singular fast terminal sliding-mode quadrotor controller (TD + ESO + NFTSMC per channel) with PID-PID, NFTSMC and PD+ESO baselines" author="Quadrotor FMU developers" version="0.1.0" copyright="Copyright (c) Quadrotor FMU developers" license="MIT OR Apache-2.0" generationTool="quadrotor-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="QuadrotorController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="1/s2">
+      <BaseUnit s="-2"/>
+    </Unit>
+    <Unit name="1/s3">
+      <BaseUnit s="-3"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="N.m.s2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="N.s2">
+      <BaseUnit kg="1" m="1"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="m/s3">
+      <BaseUnit m="1" s="-3"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+    </Unit>
+    <Unit name="rad/s3">
+      <BaseUnit s="-3" rad="1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Informational messages"/>
+    <Category name="logStatusWarning" description="Function calls returning fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Function calls returning fmi2Discard"/>
+    <Category name="logStatusError" description="Function calls returning fmi2Error"/>
+    <Category name="logStatusFatal" description="Function calls returning fmi2Fatal"/>
+    <Category name="logAll" description="All of the above"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="40" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="x_ref" valueReference="0" description="reference x" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_ref" valueReference="1" description="reference y" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="z_ref" valueReference="2" description="reference z (up)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi_ref" valueReference="3" description="reference yaw" causality="input" variability="continuous">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x" valueReference="4" description="measured x" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y" valueReference="5" description="measured y" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="z" valueReference="6" description="measured z (up)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi" valueReference="7" description="measured roll" causality="input" variability="continuous">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta" valueReference="8" description="measured pitch" causality="input" variability="continuous">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi" valueReference="9" description="measured yaw" causality="input" variability="continuous">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vx" valueReference="10" description="measured x velocity (PID-PID and NFTSMC only)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vy" valueReference="11" description="measured y velocity (PID-PID and NFTSMC only)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vz" valueReference="12" description="measured z velocity (PID-PID and NFTSMC only)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi_dot" valueReference="13" description="measured roll rate (PID-PID and NFTSMC only)" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_dot" valueReference="14" description="measured pitch rate (PID-PID and NFTSMC only)" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi_dot" valueReference="15" description="measured yaw rate (PID-PID and NFTSMC only)" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="thrust" valueReference="16" description="total thrust f" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_x" valueReference="17" description="roll torque" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_y" valueReference="18" description="pitch torque" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_z" valueReference="19" description="yaw torque" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_1" valueReference="20" description="rotor 1 (front right) speed from the mixer" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_2" valueReference="21" description="rotor 2 (rear right) speed from the mixer" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_3" valueReference="22" description="rotor 3 (rear left) speed from the mixer" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_4" valueReference="23" description="rotor 4 (front left) speed from the mixer" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi_d" valueReference="24" description="desired roll from the exact inversion" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_d" valueReference="25" description="desired pitch from the exact inversion" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="u_x" valueReference="26" description="commanded virtual force x (before limits)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="u_y" valueReference="27" description="commanded virtual force y (before limits)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="u_z" valueReference="28" description="commanded virtual force z (before limits)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="eso.x.pos" valueReference="29" description="ESO estimate z1 of the channel&apos;s position/angle" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="eso.x.vel" valueReference="30" description="ESO estimate z2 of the channel&apos;s rate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="eso.x.dist" valueReference="31" description="ESO estimate z3 of the channel&apos;s lumped disturbance" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="s.x" valueReference="32" description="sliding variable S of the channel" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="eso.y.pos" valueReference="33" description="ESO estimate z1 of the channel&apos;s position/angle" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="eso.y.vel" valueReference="34" description="ESO estimate z2 of the channel&apos;s rate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="eso.y.dist" valueReference="35" description="ESO estimate z3 of the channel&apos;s lumped disturbance" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="s.y" valueReference="36" description="sliding variable S of the channel" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="eso.z.pos" valueReference="37" description="ESO estimate z1 of the channel&apos;s position/angle" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="eso.z.vel" valueReference="38" description="ESO estimate z2 of the channel&apos;s rate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="eso.z.dist" valueReference="39" description="ESO estimate z3 of the channel&apos;s lumped disturbance" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="s.z" valueReference="40" description="sliding variable S of the channel" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="eso.phi.pos" valueReference="41" description="ESO estimate z1 of the channel&apos;s position/angle" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="eso.phi.vel" valueReference="42" description="ESO estimate z2 of the channel&apos;s rate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="eso.phi.dist" valueReference="43" description="ESO estimate z3 of the channel&apos;s lumped disturbance" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="s.phi" valueReference="44" description="sliding variable S of the channel" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="eso.theta.pos" valueReference="45" description="ESO estimate z1 of the channel&apos;s position/angle" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="eso.theta.vel" valueReference="46" description="ESO estimate z2 of the channel&apos;s rate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="eso.theta.dist" valueReference="47" description="ESO estimate z3 of the channel&apos;s lumped disturbance" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="s.theta" valueReference="48" description="sliding variable S of the channel" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="eso.psi.pos" valueReference="49" description="ESO estimate z1 of the channel&apos;s position/angle" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="eso.psi.vel" valueReference="50" description="ESO estimate z2 of the channel&apos;s rate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="eso.psi.dist" valueReference="51" description="ESO estimate z3 of the channel&apos;s lumped disturbance" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="s.psi" valueReference="52" description="sliding variable S of the channel" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="controller" valueReference="53" description="control law: 1 CGNFTSMC (TD+ESO+NFTSMC), 2 NFTSMC without ESO, 3 PD+ESO, 4 PID-PID" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="eso_method" valueReference="54" description="ESO discretisation: 1 ZOH current observer (stable for any step), 2 forward Euler (needs omega_o*h &lt; 2)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="gravity_ff" valueReference="55" description="feed m*g forward in u_z (the z ESO then estimates the disturbance without gravity)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="td_start_at_measurement" valueReference="56" description="start every TD at the first measurement (true) or at the first reference (false)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="mass" valueReference="57" description="nominal mass for the gravity feed-forward" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="kg" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="g" valueReference="58" description="gravity for the feed-forward" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m/s2" start="9.81"/>
+    </ScalarVariable>
+    <ScalarVariable name="limits.thrust_min" valueReference="59" description="lowest thrust command (&gt; 0)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="limits.thrust_max" valueReference="60" description="highest thrust command" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="40"/>
+    </ScalarVariable>
+    <ScalarVariable name="limits.tilt_max" valueReference="61" description="largest commanded tilt of the thrust vector, in (0, pi/2)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" start="0.6108652381980153"/>
+    </ScalarVariable>
+    <ScalarVariable name="limits.torque_max_x" valueReference="62" description="roll torque limit" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.m" start="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="limits.torque_max_y" valueReference="63" description="pitch torque limit" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.m" start="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="limits.torque_max_z" valueReference="64" description="yaw torque limit" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.m" start="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="l" valueReference="65" description="arm length of the mixer" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="C_T" valueReference="66" description="rotor thrust coefficient of the mixer" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.s2" start="0.000008"/>
+    </ScalarVariable>
+    <ScalarVariable name="C_M" valueReference="67" description="rotor drag-torque coefficient of the mixer" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.m.s2" start="0.0000005"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_max" valueReference="68" description="rotor speed limit of the mixer outputs" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s" start="1500"/>
+    </ScalarVariable>
+    <ScalarVariable name="x.alpha" valueReference="69" description="NFTSMC alpha &gt; 0: weight of sig(e, m/n) in the surface S" causality="parameter" variability="tunable" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="x.beta" valueReference="70" description="NFTSMC beta &gt; 0: weight of sig(de/dt, p/q) in the surface S" causality="parameter" variability="tunable" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="x.m" valueReference="71" description="NFTSMC exponent numerator m (positive odd), m/n &gt;= p/q" causality="parameter" variability="tunable" initial="exact">
+      <Integer start="5"/>
+    </ScalarVariable>
+    <ScalarVariable name="x.n" valueReference="72" description="NFTSMC exponent denominator n (positive odd)" causality="parameter" variability="tunable" initial="exact">
+      <Integer start="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="x.p" valueReference="73" description="NFTSMC exponent numerator p (positive odd), 1 &lt; p/q &lt; 2" causality="parameter" variability="tunable" initial="exact">
+      <Integer start="5"/>
+    </ScalarVariable>
+    <ScalarVariable name="x.q" valueReference="74" description="NFTSMC exponent denominator q (positive odd)" causality="parameter" variability="tunable" initial="exact">
+      <Integer start="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="x.k1" valueReference="75" description="NFTSMC linear reaching gain k1 &gt; 0" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="x.k2" valueReference="76" description="NFTSMC switching gain k2 &gt; 0 (through sat(S, delta))" causality="parameter" variability="tunable" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="x.delta" valueReference="77" description="boundary-layer thickness delta &gt; 0 of sat(S, delta)" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="x.omega_o" valueReference="78" description="ESO bandwidth omega_o &gt; 0 (all observer poles at -omega_o)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s" start="25"/>
+    </ScalarVariable>
+    <ScalarVariable name="x.b0" valueReference="79" description="nominal input gain b0 &gt; 0 (1/m or 1/I) of the ESO and the laws" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="x.td.r1" valueReference="80" description="TD speed factor r1 &gt; 0 (bound on the smoothed reference&apos;s acceleration)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m/s2" start="8"/>
+    </ScalarVariable>
+    <ScalarVariable name="x.td.r2" valueReference="81" description="second TD speed factor r2 &gt; 0 (bound on its jerk)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m/s3" start="80"/>
+    </ScalarVariable>
+    <ScalarVariable name="x.td.h0" valueReference="82" description="TD filter factor h0 &gt; 0 (max(h0, h) is used)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0.005"/>
+    </ScalarVariable>
+    <ScalarVariable name="x.omega_c" valueReference="83" description="PD+ESO controller bandwidth omega_c &gt; 0 (kp = omega_c^2, kd = 2 omega_c)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s" start="4"/>
+    </ScalarVariable>
+    <ScalarVariable name="x.pid.kp" valueReference="84" description="PID-PID proportional gain kp &gt;= 0 (acceleration units)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1/s2" start="27"/>
+    </ScalarVariable>
+    <ScalarVariable name="x.pid.ki" valueReference="85" description="PID-PID integral gain ki &gt;= 0" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1/s3" start="27"/>
+    </ScalarVariable>
+    <ScalarVariable name="x.pid.kd" valueReference="86" description="PID-PID derivative gain kd &gt;= 0 (on the measured rate)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1/s" start="9"/>
+    </ScalarVariable>
+    <ScalarVariable name="x.pid.i_limit" valueReference="87" description="PID-PID anti-windup clamp on ki*integral(e) &gt; 0" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m/s2" start="4"/>
+    </ScalarVariable>
+    <ScalarVariable name="y.alpha" valueReference="88" description="NFTSMC alpha &gt; 0: weight of sig(e, m/n) in the surface S" causality="parameter" variability="tunable" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="y.beta" valueReference="89" description="NFTSMC beta &gt; 0: weight of sig(de/dt, p/q) in the surface S" causality="parameter" variability="tunable" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="y.m" valueReference="90" description="NFTSMC exponent numerator m (positive odd), m/n &gt;= p/q" causality="parameter" variability="tunable" initial="exact">
+      <Integer start="5"/>
+    </ScalarVariable>
+    <ScalarVariable name="y.n" valueReference="91" description="NFTSMC exponent denominator n (positive odd)" causality="parameter" variability="tunable" initial="exact">
+      <Integer start="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="y.p" valueReference="92" description="NFTSMC exponent numerator p (positive odd), 1 &lt; p/q &lt; 2" causality="parameter" variability="tunable" initial="exact">
+      <Integer start="5"/>
+    </ScalarVariable>
+    <ScalarVariable name="y.q" valueReference="93" description="NFTSMC exponent denominator q (positive odd)" causality="parameter" variability="tunable" initial="exact">
+      <Integer start="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="y.k1" valueReference="94" description="NFTSMC linear reaching gain k1 &gt; 0" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0.4"/>
+    </ScalarVariable>
+    <ScalarVariable name="y.k2" valueReference="95" description="NFTSMC switching gain k2 &gt; 0 (through sat(S, delta))" causality="parameter" variability="tunable" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="y.delta" valueReference="96" description="boundary-layer thickness delta &gt; 0 of sat(S, delta)" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="y.omega_o" valueReference="97" description="ESO bandwidth omega_o &gt; 0 (all observer poles at -omega_o)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s" start="25"/>
+    </ScalarVariable>
+    <ScalarVariable name="y.b0" valueReference="98" description="nominal input gain b0 &gt; 0 (1/m or 1/I) of the ESO and the laws" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="y.td.r1" valueReference="99" description="TD speed factor r1 &gt; 0 (bound on the smoothed reference&apos;s acceleration)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m/s2" start="8"/>
+    </ScalarVariable>
+    <ScalarVariable name="y.td.r2" valueReference="100" description="second TD speed factor r2 &gt; 0 (bound on its jerk)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m/s3" start="80"/>
+    </ScalarVariable>
+    <ScalarVariable name="y.td.h0" valueReference="101" description="TD filter factor h0 &gt; 0 (max(h0, h) is used)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0.005"/>
+    </ScalarVariable>
+    <ScalarVariable name="y.omega_c" valueReference="102" description="PD+ESO controller bandwidth omega_c &gt; 0 (kp = omega_c^2, kd = 2 omega_c)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s" start="4"/>
+    </ScalarVariable>
+    <ScalarVariable name="y.pid.kp" valueReference="103" description="PID-PID proportional gain kp &gt;= 0 (acceleration units)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1/s2" start="27"/>
+    </ScalarVariable>
+    <ScalarVariable name="y.pid.ki" valueReference="104" description="PID-PID integral gain ki &gt;= 0" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1/s3" start="27"/>
+    </ScalarVariable>
+    <ScalarVariable name="y.pid.kd" valueReference="105" description="PID-PID derivative gain kd &gt;= 0 (on the measured rate)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1/s" start="9"/>
+    </ScalarVariable>
+    <ScalarVariable name="y.pid.i_limit" valueReference="106" description="PID-PID anti-windup clamp on ki*integral(e) &gt; 0" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m/s2" start="4"/>
+    </ScalarVariable>
+    <ScalarVariable name="z.alpha" valueReference="107" description="NFTSMC alpha &gt; 0: weight of sig(e, m/n) in the surface S" causality="parameter" variability="tunable" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="z.beta" valueReference="108" description="NFTSMC beta &gt; 0: weight of sig(de/dt, p/q) in the surface S" causality="parameter" variability="tunable" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="z.m" valueReference="109" description="NFTSMC exponent numerator m (positive odd), m/n &gt;= p/q" causality="parameter" variability="tunable" initial="exact">
+      <Integer start="5"/>
+    </ScalarVariable>
+    <ScalarVariable name="z.n" valueReference="110" description="NFTSMC exponent denominator n (positive odd)" causality="parameter" variability="tunable" initial="exact">
+      <Integer start="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="z.p" valueReference="111" description="NFTSMC exponent numerator p (positive odd), 1 &lt; p/q &lt; 2" causality="parameter" variability="tunable" initial="exact">
+      <Integer start="5"/>
+    </ScalarVariable>
+    <ScalarVariable name="z.q" valueReference="112" description="NFTSMC exponent denominator q (positive odd)" causality="parameter" variability="tunable" initial="exact">
+      <Integer start="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="z.k1" valueReference="113" description="NFTSMC linear reaching gain k1 &gt; 0" causality="parameter" variability="tunable" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="z.k2" valueReference="114" description="NFTSMC switching gain k2 &gt; 0 (through sat(S, delta))" causality="parameter" variability="tunable" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="z.delta" valueReference="115" description="boundary-layer thickness delta &gt; 0 of sat(S, delta)" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="z.omega_o" valueReference="116" description="ESO bandwidth omega_o &gt; 0 (all observer poles at -omega_o)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s" start="25"/>
+    </ScalarVariable>
+    <ScalarVariable name="z.b0" valueReference="117" description="nominal input gain b0 &gt; 0 (1/m or 1/I) of the ESO and the laws" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="z.td.r1" valueReference="118" description="TD speed factor r1 &gt; 0 (bound on the smoothed reference&apos;s acceleration)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m/s2" start="6"/>
+    </ScalarVariable>
+    <ScalarVariable name="z.td.r2" valueReference="119" description="second TD speed factor r2 &gt; 0 (bound on its jerk)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m/s3" start="60"/>
+    </ScalarVariable>
+    <ScalarVariable name="z.td.h0" valueReference="120" description="TD filter factor h0 &gt; 0 (max(h0, h) is used)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0.005"/>
+    </ScalarVariable>
+    <ScalarVariable name="z.omega_c" valueReference="121" description="PD+ESO controller bandwidth omega_c &gt; 0 (kp = omega_c^2, kd = 2 omega_c)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s" start="4"/>
+    </ScalarVariable>
+    <ScalarVariable name="z.pid.kp" valueReference="122" description="PID-PID proportional gain kp &gt;= 0 (acceleration units)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1/s2" start="27"/>
+    </ScalarVariable>
+    <ScalarVariable name="z.pid.ki" valueReference="123" description="PID-PID integral gain ki &gt;= 0" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1/s3" start="27"/>
+    </ScalarVariable>
+    <ScalarVariable name="z.pid.kd" valueReference="124" description="PID-PID derivative gain kd &gt;= 0 (on the measured rate)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1/s" start="9"/>
+    </ScalarVariable>
+    <ScalarVariable name="z.pid.i_limit" valueReference="125" description="PID-PID anti-windup clamp on ki*integral(e) &gt; 0" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m/s2" start="4"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi.alpha" valueReference="126" description="NFTSMC alpha &gt; 0: weight of sig(e, m/n) in the surface S" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0.07"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi.beta" valueReference="127" description="NFTSMC beta &gt; 0: weight of sig(de/dt, p/q) in the surface S" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0.06"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi.m" valueReference="128" description="NFTSMC exponent numerator m (positive odd), m/n &gt;= p/q" causality="parameter" variability="tunable" initial="exact">
+      <Integer start="5"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi.n" valueReference="129" description="NFTSMC exponent denominator n (positive odd)" causality="parameter" variability="tunable" initial="exact">
+      <Integer start="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi.p" valueReference="130" description="NFTSMC exponent numerator p (positive odd), 1 &lt; p/q &lt; 2" causality="parameter" variability="tunable" initial="exact">
+      <Integer start="7"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi.q" valueReference="131" description="NFTSMC exponent denominator q (positive odd)" causality="parameter" variability="tunable" initial="exact">
+      <Integer start="5"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi.k1" valueReference="132" description="NFTSMC linear reaching gain k1 &gt; 0" causality="parameter" variability="tunable" initial="exact">
+      <Real start="40"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi.k2" valueReference="133" description="NFTSMC switching gain k2 &gt; 0 (through sat(S, delta))" causality="parameter" variability="tunable" initial="exact">
+      <Real start="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi.delta" valueReference="134" description="boundary-layer thickness delta &gt; 0 of sat(S, delta)" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi.omega_o" valueReference="135" description="ESO bandwidth omega_o &gt; 0 (all observer poles at -omega_o)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s" start="50"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi.b0" valueReference="136" description="nominal input gain b0 &gt; 0 (1/m or 1/I) of the ESO and the laws" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi.td.r1" valueReference="137" description="TD speed factor r1 &gt; 0 (bound on the smoothed reference&apos;s acceleration)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s2" start="200"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi.td.r2" valueReference="138" description="second TD speed factor r2 &gt; 0 (bound on its jerk)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s3" start="2000"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi.td.h0" valueReference="139" description="TD filter factor h0 &gt; 0 (max(h0, h) is used)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0.005"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi.omega_c" valueReference="140" description="PD+ESO controller bandwidth omega_c &gt; 0 (kp = omega_c^2, kd = 2 omega_c)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s" start="20"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi.pid.kp" valueReference="141" description="PID-PID proportional gain kp &gt;= 0 (acceleration units)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1/s2" start="192"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi.pid.ki" valueReference="142" description="PID-PID integral gain ki &gt;= 0" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1/s3" start="512"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi.pid.kd" valueReference="143" description="PID-PID derivative gain kd &gt;= 0 (on the measured rate)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1/s" start="24"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi.pid.i_limit" valueReference="144" description="PID-PID anti-windup clamp on ki*integral(e) &gt; 0" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s2" start="4"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta.alpha" valueReference="145" description="NFTSMC alpha &gt; 0: weight of sig(e, m/n) in the surface S" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0.07"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta.beta" valueReference="146" description="NFTSMC beta &gt; 0: weight of sig(de/dt, p/q) in the surface S" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0.06"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta.m" valueReference="147" description="NFTSMC exponent numerator m (positive odd), m/n &gt;= p/q" causality="parameter" variability="tunable" initial="exact">
+      <Integer start="5"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta.n" valueReference="148" description="NFTSMC exponent denominator n (positive odd)" causality="parameter" variability="tunable" initial="exact">
+      <Integer start="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta.p" valueReference="149" description="NFTSMC exponent numerator p (positive odd), 1 &lt; p/q &lt; 2" causality="parameter" variability="tunable" initial="exact">
+      <Integer start="7"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta.q" valueReference="150" description="NFTSMC exponent denominator q (positive odd)" causality="parameter" variability="tunable" initial="exact">
+      <Integer start="5"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta.k1" valueReference="151" description="NFTSMC linear reaching gain k1 &gt; 0" causality="parameter" variability="tunable" initial="exact">
+      <Real start="40"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta.k2" valueReference="152" description="NFTSMC switching gain k2 &gt; 0 (through sat(S, delta))" causality="parameter" variability="tunable" initial="exact">
+      <Real start="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta.delta" valueReference="153" description="boundary-layer thickness delta &gt; 0 of sat(S, delta)" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta.omega_o" valueReference="154" description="ESO bandwidth omega_o &gt; 0 (all observer poles at -omega_o)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s" start="50"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta.b0" valueReference="155" description="nominal input gain b0 &gt; 0 (1/m or 1/I) of the ESO and the laws" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta.td.r1" valueReference="156" description="TD speed factor r1 &gt; 0 (bound on the smoothed reference&apos;s acceleration)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s2" start="200"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta.td.r2" valueReference="157" description="second TD speed factor r2 &gt; 0 (bound on its jerk)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s3" start="2000"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta.td.h0" valueReference="158" description="TD filter factor h0 &gt; 0 (max(h0, h) is used)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0.005"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta.omega_c" valueReference="159" description="PD+ESO controller bandwidth omega_c &gt; 0 (kp = omega_c^2, kd = 2 omega_c)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s" start="20"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta.pid.kp" valueReference="160" description="PID-PID proportional gain kp &gt;= 0 (acceleration units)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1/s2" start="192"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta.pid.ki" valueReference="161" description="PID-PID integral gain ki &gt;= 0" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1/s3" start="512"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta.pid.kd" valueReference="162" description="PID-PID derivative gain kd &gt;= 0 (on the measured rate)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1/s" start="24"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta.pid.i_limit" valueReference="163" description="PID-PID anti-windup clamp on ki*integral(e) &gt; 0" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s2" start="4"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi.alpha" valueReference="164" description="NFTSMC alpha &gt; 0: weight of sig(e, m/n) in the surface S" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0.07"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi.beta" valueReference="165" description="NFTSMC beta &gt; 0: weight of sig(de/dt, p/q) in the surface S" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0.06"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi.m" valueReference="166" description="NFTSMC exponent numerator m (positive odd), m/n &gt;= p/q" causality="parameter" variability="tunable" initial="exact">
+      <Integer start="5"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi.n" valueReference="167" description="NFTSMC exponent denominator n (positive odd)" causality="parameter" variability="tunable" initial="exact">
+      <Integer start="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi.p" valueReference="168" description="NFTSMC exponent numerator p (positive odd), 1 &lt; p/q &lt; 2" causality="parameter" variability="tunable" initial="exact">
+      <Integer start="7"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi.q" valueReference="169" description="NFTSMC exponent denominator q (positive odd)" causality="parameter" variability="tunable" initial="exact">
+      <Integer start="5"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi.k1" valueReference="170" description="NFTSMC linear reaching gain k1 &gt; 0" causality="parameter" variability="tunable" initial="exact">
+      <Real start="15"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi.k2" valueReference="171" description="NFTSMC switching gain k2 &gt; 0 (through sat(S, delta))" causality="parameter" variability="tunable" initial="exact">
+      <Real start="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi.delta" valueReference="172" description="boundary-layer thickness delta &gt; 0 of sat(S, delta)" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi.omega_o" valueReference="173" description="ESO bandwidth omega_o &gt; 0 (all observer poles at -omega_o)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s" start="20"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi.b0" valueReference="174" description="nominal input gain b0 &gt; 0 (1/m or 1/I) of the ESO and the laws" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0.4"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi.td.r1" valueReference="175" description="TD speed factor r1 &gt; 0 (bound on the smoothed reference&apos;s acceleration)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s2" start="4"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi.td.r2" valueReference="176" description="second TD speed factor r2 &gt; 0 (bound on its jerk)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s3" start="40"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi.td.h0" valueReference="177" description="TD filter factor h0 &gt; 0 (max(h0, h) is used)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0.005"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi.omega_c" valueReference="178" description="PD+ESO controller bandwidth omega_c &gt; 0 (kp = omega_c^2, kd = 2 omega_c)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s" start="20"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi.pid.kp" valueReference="179" description="PID-PID proportional gain kp &gt;= 0 (acceleration units)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1/s2" start="192"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi.pid.ki" valueReference="180" description="PID-PID integral gain ki &gt;= 0" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1/s3" start="512"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi.pid.kd" valueReference="181" description="PID-PID derivative gain kd &gt;= 0 (on the measured rate)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1/s" start="24"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi.pid.i_limit" valueReference="182" description="PID-PID anti-windup clamp on ki*integral(e) &gt; 0" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s2" start="4"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="17" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="18" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="19" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="20" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="21" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="22" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="23" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="25" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="26" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="28" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="29" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="17"/>
+      <Unknown index="18"/>
+      <Unknown index="19"/>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,283 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="QuadrotorPlant" guid="{3f9a7b1c-2d4e-4f60-8a1b-9c8d7e6f5a4b}" description="Quadrotor Newton-Euler model (z up) with drag, disturbance inputs and an optional X-configuration rotor mixer" author="Quadrotor FMU developers" version="0.1.0" copyright="Copyright (c) Quadrotor FMU developers" license="MIT OR Apache-2.0" generationTool="quadrotor-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="QuadrotorPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="N.m.s">
+      <BaseUnit kg="1" m="2" s="-1"/>
+    </Unit>
+    <Unit name="N.m.s2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="N.s2">
+      <BaseUnit kg="1" m="1"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Informational messages"/>
+    <Category name="logStatusWarning" description="Function calls returning fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Function calls returning fmi2Discard"/>
+    <Category name="logStatusError" description="Function calls returning fmi2Error"/>
+    <Category name="logStatusFatal" description="Function calls returning fmi2Fatal"/>
+    <Category name="logAll" description="All of the above"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="40" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="thrust" valueReference="0" description="total thrust f (input_mode 1)" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_x" valueReference="1" description="roll torque (input_mode 1)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_y" valueReference="2" description="pitch torque (input_mode 1)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_z" valueReference="3" description="yaw torque (input_mode 1)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_1" valueReference="4" description="rotor 1 (front right) speed command (input_mode 2)" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_2" valueReference="5" description="rotor 2 (rear right) speed command (input_mode 2)" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_3" valueReference="6" description="rotor 3 (rear left) speed command (input_mode 2)" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_4" valueReference="7" description="rotor 4 (front left) speed command (input_mode 2)" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="d_x" valueReference="8" description="disturbance acceleration d1 on x" causality="input" variability="continuous">
+      <Real unit="m/s2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="d_y" valueReference="9" description="disturbance acceleration d2 on y" causality="input" variability="continuous">
+      <Real unit="m/s2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="d_z" valueReference="10" description="disturbance acceleration d3 on z" causality="input" variability="continuous">
+      <Real unit="m/s2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="d_phi" valueReference="11" description="disturbance acceleration d4 on roll" causality="input" variability="continuous">
+      <Real unit="rad/s2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="d_theta" valueReference="12" description="disturbance acceleration d5 on pitch" causality="input" variability="continuous">
+      <Real unit="rad/s2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="d_psi" valueReference="13" description="disturbance acceleration d6 on yaw" causality="input" variability="continuous">
+      <Real unit="rad/s2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x" valueReference="14" description="position x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="y" valueReference="15" description="position y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="z" valueReference="16" description="position z (up)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi" valueReference="17" description="roll" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta" valueReference="18" description="pitch" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi" valueReference="19" description="yaw" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="vx" valueReference="20" description="velocity x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="vy" valueReference="21" description="velocity y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="vz" valueReference="22" description="velocity z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi_dot" valueReference="23" description="roll rate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_dot" valueReference="24" description="pitch rate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi_dot" valueReference="25" description="yaw rate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor_1" valueReference="26" description="rotor 1 actual speed (input_mode 2 with motor lag)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor_2" valueReference="27" description="rotor 2 actual speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor_3" valueReference="28" description="rotor 3 actual speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor_4" valueReference="29" description="rotor 4 actual speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="m" valueReference="30" description="mass" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="kg" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="g" valueReference="31" description="gravitational acceleration" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m/s2" start="9.81"/>
+    </ScalarVariable>
+    <ScalarVariable name="Ix" valueReference="32" description="moment of inertia about x" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="kg.m2" start="1.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="Iy" valueReference="33" description="moment of inertia about y" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="kg.m2" start="1.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="Iz" valueReference="34" description="moment of inertia about z" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="kg.m2" start="2.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="l" valueReference="35" description="arm length (rotor-speed mode mixer)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="k1" valueReference="36" description="translational drag on x" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.s/m" start="0.012"/>
+    </ScalarVariable>
+    <ScalarVariable name="k2" valueReference="37" description="translational drag on y" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.s/m" start="0.012"/>
+    </ScalarVariable>
+    <ScalarVariable name="k3" valueReference="38" description="translational drag on z" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.s/m" start="0.012"/>
+    </ScalarVariable>
+    <ScalarVariable name="k4" valueReference="39" description="rotational drag on roll" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.m.s" start="0.011"/>
+    </ScalarVariable>
+    <ScalarVariable name="k5" valueReference="40" description="rotational drag on pitch" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.m.s" start="0.011"/>
+    </ScalarVariable>
+    <ScalarVariable name="k6" valueReference="41" description="rotational drag on yaw" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.m.s" start="0.011"/>
+    </ScalarVariable>
+    <ScalarVariable name="C_T" valueReference="42" description="rotor thrust coefficient (not in the paper)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.s2" start="0.000008"/>
+    </ScalarVariable>
+    <ScalarVariable name="C_M" valueReference="43" description="rotor drag-torque coefficient (not in the paper)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.m.s2" start="0.0000005"/>
+    </ScalarVariable>
+    <ScalarVariable name="input_mode" valueReference="44" description="1 thrust and torques (the paper&apos;s simulation), 2 rotor speeds through the X mixer" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_min" valueReference="45" description="lowest rotor speed" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_max" valueReference="46" description="highest rotor speed" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s" start="1500"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor_tau" valueReference="47" description="first-order motor time constant (0: no lag)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_substep" valueReference="48" description="largest RK4 sub-step; a step h uses ceil(h/max_substep) equal sub-steps" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="init.x" valueReference="49" description="initial position x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="init.y" valueReference="50" description="initial position y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="init.z" valueReference="51" description="initial position z (up)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="init.phi" valueReference="52" description="initial roll" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="init.theta" valueReference="53" description="initial pitch" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="init.psi" valueReference="54" description="initial yaw" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="init.vx" valueReference="55" description="initial velocity x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="init.vy" valueReference="56" description="initial velocity y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="init.vz" valueReference="57" description="initial velocity z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="init.phi_dot" valueReference="58" description="initial roll rate" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="init.theta_dot" valueReference="59" description="initial pitch rate" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="init.psi_dot" valueReference="60" description="initial yaw rate" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="15" dependencies=""/>
+      <Unknown index="16" dependencies=""/>
+      <Unknown index="17" dependencies=""/>
+      <Unknown index="18" dependencies=""/>
+      <Unknown index="19" dependencies=""/>
+      <Unknown index="20" dependencies=""/>
+      <Unknown index="21" dependencies=""/>
+      <Unknown index="22" dependencies=""/>
+      <Unknown index="23" dependencies=""/>
+      <Unknown index="24" dependencies=""/>
+      <Unknown index="25" dependencies=""/>
+      <Unknown index="26" dependencies=""/>
+      <Unknown index="27" dependencies=""/>
+      <Unknown index="28" dependencies=""/>
+      <Unknown index="29" dependencies=""/>
+      <Unknown index="30" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="15"/>
+      <Unknown index="16"/>
+      <Unknown index="17"/>
+      <Unknown index="18"/>
+      <Unknown index="19"/>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,367 @@
+//! `QuadrotorController`: the four-channel CGNFTSMC controller (and its baselines) as an FMI 2.0
+//! co-simulation model (SPEC §5–§6).
+//!
+//! Sampled data with direct feedthrough: after the inputs at `t` are set, the outputs are the
+//! command for `[t, t+h)` computed from them ([`quadcore::Controller::output`]); `fmi2DoStep`
+//! then advances the TD/ESO states ([`quadcore::Controller::advance`]).
+
+use std::sync::OnceLock;
+
+use serde::{Deserialize, Serialize};
+
+use super::model_error;
+use super::table::Table;
+use crate::fmi::model::{Dependencies, Model, ModelError, Variability, Variable};
+use quadcore::controller::{ControllerParams, Output, Reference};
+use quadcore::eso::Discretisation;
+use quadcore::{ControllerKind, Measurement};
+
+/// The controller model: core controller (parameters + state), inputs and the last output.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Controller {
+    core: quadcore::Controller,
+    /// `controller` as set (validated at `apply_parameters`).
+    kind: i32,
+    /// `eso_method` as set.
+    eso_method: i32,
+    reference: Reference,
+    meas: Measurement,
+    out: Output,
+    /// `out` is computed from the current inputs, parameters and state.
+    fresh: bool,
+}
+
+impl Default for Controller {
+    fn default() -> Self {
+        let core = quadcore::Controller::new(ControllerParams::default());
+        let kind = core.params.kind.code();
+        let eso_method = core.params.eso_method.code();
+        let mut c = Self {
+            core,
+            kind,
+            eso_method,
+            reference: Reference::default(),
+            meas: Measurement::default(),
+            out: Output::default(),
+            fresh: false,
+        };
+        c.refresh();
+        c
+    }
+}
+
+impl Controller {
+    fn refresh(&mut self) {
+        self.out = self.core.output(&self.reference, &self.meas);
+        self.fresh = true;
+    }
+}
+
+/// Declares the parameters of channel `$i` named `$c`.
+macro_rules! channel_parameters {
+    ($t:ident, $i:literal, $c:literal, $u:literal) => {
+        let tunable = Variability::Tunable;
+        $t.real(
+            concat!($c, ".alpha"),
+            tunable,
+            None,
+            "NFTSMC alpha > 0: weight of sig(e, m/n) in the surface S",
+            |m| m.core.params.channels[$i].tsm.alpha,
+            |m, v| m.core.params.channels[$i].tsm.alpha = v,
+        );
+        $t.real(
+            concat!($c, ".beta"),
+            tunable,
+            None,
+            "NFTSMC beta > 0: weight of sig(de/dt, p/q) in the surface S",
+            |m| m.core.params.channels[$i].tsm.beta,
+            |m, v| m.core.params.channels[$i].tsm.beta = v,
+        );
+        $t.integer(
+            concat!($c, ".m"),
+            tunable,
+            "NFTSMC exponent numerator m (positive odd), m/n >= p/q",
+            |m| m.core.params.channels[$i].tsm.m,
+            |m, v| m.core.params.channels[$i].tsm.m = v,
+        );
+        $t.integer(
+            concat!($c, ".n"),
+            tunable,
+            "NFTSMC exponent denominator n (positive odd)",
+            |m| m.core.params.channels[$i].tsm.n,
+            |m, v| m.core.params.channels[$i].tsm.n = v,
+        );
+        $t.integer(
+            concat!($c, ".p"),
+            tunable,
+            "NFTSMC exponent numerator p (positive odd), 1 < p/q < 2",
+            |m| m.core.params.channels[$i].tsm.p,
+            |m, v| m.core.params.channels[$i].tsm.p = v,
+        );
+        $t.integer(
+            concat!($c, ".q"),
+            tunable,
+            "NFTSMC exponent denominator q (positive odd)",
+            |m| m.core.params.channels[$i].tsm.q,
+            |m, v| m.core.params.channels[$i].tsm.q = v,
+        );
+        $t.real(
+            concat!($c, ".k1"),
+            tunable,
+            None,
+            "NFTSMC linear reaching gain k1 > 0",
+            |m| m.core.params.channels[$i].tsm.k1,
+            |m, v| m.core.params.channels[$i].tsm.k1 = v,
+        );
+        $t.real(
+            concat!($c, ".k2"),
+            tunable,
+            None,
+            "NFTSMC switching gain k2 > 0 (through sat(S, delta))",
+            |m| m.core.params.channels[$i].tsm.k2,
+            |m, v| m.core.params.channels[$i].tsm.k2 = v,
+        );
+        $t.real(
+            concat!($c, ".delta"),
+            tunable,
+            None,
+            "boundary-layer thickness delta > 0 of sat(S, delta)",
+            |m| m.core.params.channels[$i].tsm.delta,
+            |m, v| m.core.params.channels[$i].tsm.delta = v,
+        );
+        $t.real(
+            concat!($c, ".omega_o"),
+            tunable,
+            Some("rad/s"),
+            "ESO bandwidth omega_o > 0 (all observer poles at -omega_o)",
+            |m| m.core.params.channels[$i].eso.omega_o,
+            |m, v| m.core.params.channels[$i].eso.omega_o = v,
+        );
+        $t.real(
+            concat!($c, ".b0"),
+            tunable,
+            None,
+            "nominal input gain b0 > 0 (1/m or 1/I) of the ESO and the laws",
+            |m| m.core.params.channels[$i].eso.b0,
+            |m, v| m.core.params.channels[$i].eso.b0 = v,
+        );
+        $t.real(
+            concat!($c, ".td.r1"),
+            tunable,
+            Some(concat!($u, "/s2")),
+            "TD speed factor r1 > 0 (bound on the smoothed reference's acceleration)",
+            |m| m.core.params.channels[$i].td.r1,
+            |m, v| m.core.params.channels[$i].td.r1 = v,
+        );
+        $t.real(
+            concat!($c, ".td.r2"),
+            tunable,
+            Some(concat!($u, "/s3")),
+            "second TD speed factor r2 > 0 (bound on its jerk)",
+            |m| m.core.params.channels[$i].td.r2,
+            |m, v| m.core.params.channels[$i].td.r2 = v,
+        );
+        $t.real(
+            concat!($c, ".td.h0"),
+            tunable,
+            Some("s"),
+            "TD filter factor h0 > 0 (max(h0, h) is used)",
+            |m| m.core.params.channels[$i].td.h0,
+            |m, v| m.core.params.channels[$i].td.h0 = v,
+        );
+        $t.real(
+            concat!($c, ".omega_c"),
+            tunable,
+            Some("rad/s"),
+            "PD+ESO controller bandwidth omega_c > 0 (kp = omega_c^2, kd = 2 omega_c)",
+            |m| m.core.params.channels[$i].omega_c,
+            |m, v| m.core.params.channels[$i].omega_c = v,
+        );
+        $t.real(
+            concat!($c, ".pid.kp"),
+            tunable,
+            Some("1/s2"),
+            "PID-PID proportional gain kp >= 0 (acceleration units)",
+            |m| m.core.params.channels[$i].pid.kp,
+            |m, v| m.core.params.channels[$i].pid.kp = v,
+        );
+        $t.real(
+            concat!($c, ".pid.ki"),
+            tunable,
+            Some("1/s3"),
+            "PID-PID integral gain ki >= 0",
+            |m| m.core.params.channels[$i].pid.ki,
+            |m, v| m.core.params.channels[$i].pid.ki = v,
+        );
+        $t.real(
+            concat!($c, ".pid.kd"),
+            tunable,
+            Some("1/s"),
+            "PID-PID derivative gain kd >= 0 (on the measured rate)",
+            |m| m.core.params.channels[$i].pid.kd,
+            |m, v| m.core.params.channels[$i].pid.kd = v,
+        );
+        $t.real(
+            concat!($c, ".pid.i_limit"),
+            tunable,
+            Some(concat!($u, "/s2")),
+            "PID-PID anti-windup clamp on ki*integral(e) > 0",
+            |m| m.core.params.channels[$i].pid.i_limit,
+            |m, v| m.core.params.channels[$i].pid.i_limit = v,
+        );
+    };
+}
+
+/// Declares the ESO and sliding-variable outputs of channel `$i` named `$c`.
+macro_rules! channel_outputs {
+    ($t:ident, $i:literal, $c:literal, $u:literal) => {
+        let all = Dependencies::AllInputs;
+        $t.output(
+            concat!("eso.", $c, ".pos"),
+            Some($u),
+            "ESO estimate z1 of the channel's position/angle",
+            all,
+            |m| m.out.eso[$i][0],
+        );
+        $t.output(
+            concat!("eso.", $c, ".vel"),
+            Some(concat!($u, "/s")),
+            "ESO estimate z2 of the channel's rate",
+            all,
+            |m| m.out.eso[$i][1],
+        );
+        $t.output(
+            concat!("eso.", $c, ".dist"),
+            Some(concat!($u, "/s2")),
+            "ESO estimate z3 of the channel's lumped disturbance",
+            all,
+            |m| m.out.eso[$i][2],
+        );
+        $t.output(
+            concat!("s.", $c),
+            None,
+            "sliding variable S of the channel",
+            all,
+            |m| m.out.s[$i],
+        );
+    };
+}
+
+#[rustfmt::skip]
+fn table() -> Vec<Variable<Controller>> {
+    let mut t = Table::<Controller>::default();
+    // Inputs: reference, measured pose, measured rates.
+    t.input("x_ref", "m", "reference x", |m| m.reference.pos[0], |m, v| { m.reference.pos[0] = v; m.fresh = false });
+    t.input("y_ref", "m", "reference y", |m| m.reference.pos[1], |m, v| { m.reference.pos[1] = v; m.fresh = false });
+    t.input("z_ref", "m", "reference z (up)", |m| m.reference.pos[2], |m, v| { m.reference.pos[2] = v; m.fresh = false });
+    t.input("psi_ref", "rad", "reference yaw", |m| m.reference.psi, |m, v| { m.reference.psi = v; m.fresh = false });
+    t.input("x", "m", "measured x", |m| m.meas.pos[0], |m, v| { m.meas.pos[0] = v; m.fresh = false });
+    t.input("y", "m", "measured y", |m| m.meas.pos[1], |m, v| { m.meas.pos[1] = v; m.fresh = false });
+    t.input("z", "m", "measured z (up)", |m| m.meas.pos[2], |m, v| { m.meas.pos[2] = v; m.fresh = false });
+    t.input("phi", "rad", "measured roll", |m| m.meas.att[0], |m, v| { m.meas.att[0] = v; m.fresh = false });
+    t.input("theta", "rad", "measured pitch", |m| m.meas.att[1], |m, v| { m.meas.att[1] = v; m.fresh = false });
+    t.input("psi", "rad", "measured yaw", |m| m.meas.att[2], |m, v| { m.meas.att[2] = v; m.fresh = false });
+    t.input("vx", "m/s", "measured x velocity (PID-PID and NFTSMC only)", |m| m.meas.vel[0], |m, v| { m.meas.vel[0] = v; m.fresh = false });
+    t.input("vy", "m/s", "measured y velocity (PID-PID and NFTSMC only)", |m| m.meas.vel[1], |m, v| { m.meas.vel[1] = v; m.fresh = false });
+    t.input("vz", "m/s", "measured z velocity (PID-PID and NFTSMC only)", |m| m.meas.vel[2], |m, v| { m.meas.vel[2] = v; m.fresh = false });
+    t.input("phi_dot", "rad/s", "measured roll rate (PID-PID and NFTSMC only)", |m| m.meas.rate[0], |m, v| { m.meas.rate[0] = v; m.fresh = false });
+    t.input("theta_dot", "rad/s", "measured pitch rate (PID-PID and NFTSMC only)", |m| m.meas.rate[1], |m, v| { m.meas.rate[1] = v; m.fresh = false });
+    t.input("psi_dot", "rad/s", "measured yaw rate (PID-PID and NFTSMC only)", |m| m.meas.rate[2], |m, v| { m.meas.rate[2] = v; m.fresh = false });
+    // Outputs: the command for [t, t+h) and what produced it.
+    let all = Dependencies::AllInputs;
+    t.output("thrust", Some("N"), "total thrust f", all, |m| m.out.thrust);
+    t.output("tau_x", Some("N.m"), "roll torque", all, |m| m.out.tau[0]);
+    t.output("tau_y", Some("N.m"), "pitch torque", all, |m| m.out.tau[1]);
+    t.output("tau_z", Some("N.m"), "yaw torque", all, |m| m.out.tau[2]);
+    t.output("omega_1", Some("rad/s"), "rotor 1 (front right) speed from the mixer", all, |m| m.out.omega[0]);
+    t.output("omega_2", Some("rad/s"), "rotor 2 (rear right) speed from the mixer", all, |m| m.out.omega[1]);
+    t.output("omega_3", Some("rad/s"), "rotor 3 (rear left) speed from the mixer", all, |m| m.out.omega[2]);
+    t.output("omega_4", Some("rad/s"), "rotor 4 (front left) speed from the mixer", all, |m| m.out.omega[3]);
+    t.output("phi_d", Some("rad"), "desired roll from the exact inversion", all, |m| m.out.phi_d);
+    t.output("theta_d", Some("rad"), "desired pitch from the exact inversion", all, |m| m.out.theta_d);
+    t.output("u_x", Some("N"), "commanded virtual force x (before limits)", all, |m| m.out.virtual_force[0]);
+    t.output("u_y", Some("N"), "commanded virtual force y (before limits)", all, |m| m.out.virtual_force[1]);
+    t.output("u_z", Some("N"), "commanded virtual force z (before limits)", all, |m| m.out.virtual_force[2]);
+    channel_outputs!(t, 0, "x", "m");
+    channel_outputs!(t, 1, "y", "m");
+    channel_outputs!(t, 2, "z", "m");
+    channel_outputs!(t, 3, "phi", "rad");
+    channel_outputs!(t, 4, "theta", "rad");
+    channel_outputs!(t, 5, "psi", "rad");
+    // Structural parameters.
+    let fixed = Variability::Fixed;
+    let tunable = Variability::Tunable;
+    t.integer("controller", fixed, "control law: 1 CGNFTSMC (TD+ESO+NFTSMC), 2 NFTSMC without ESO, 3 PD+ESO, 4 PID-PID",
+        |m| m.kind, |m, v| m.kind = v);
+    t.integer("eso_method", fixed, "ESO discretisation: 1 ZOH current observer (stable for any step), 2 forward Euler (needs omega_o*h < 2)",
+        |m| m.eso_method, |m, v| m.eso_method = v);
+    t.boolean("gravity_ff", fixed, "feed m*g forward in u_z (the z ESO then estimates the disturbance without gravity)",
+        |m| m.core.params.gravity_ff, |m, v| m.core.params.gravity_ff = v);
+    t.boolean("td_start_at_measurement", fixed, "start every TD at the first measurement (true) or at the first reference (false)",
+        |m| m.core.params.td_start_at_measurement, |m, v| m.core.params.td_start_at_measurement = v);
+    t.real("mass", tunable, Some("kg"), "nominal mass for the gravity feed-forward", |m| m.core.params.mass, |m, v| m.core.params.mass = v);
+    t.real("g", tunable, Some("m/s2"), "gravity for the feed-forward", |m| m.core.params.g, |m, v| m.core.params.g = v);
+    t.real("limits.thrust_min", tunable, Some("N"), "lowest thrust command (> 0)", |m| m.core.params.limits.thrust_min, |m, v| m.core.params.limits.thrust_min = v);
+    t.real("limits.thrust_max", tunable, Some("N"), "highest thrust command", |m| m.core.params.limits.thrust_max, |m, v| m.core.params.limits.thrust_max = v);
+    t.real("limits.tilt_max", tunable, Some("rad"), "largest commanded tilt of the thrust vector, in (0, pi/2)", |m| m.core.params.limits.tilt_max, |m, v| m.core.params.limits.tilt_max = v);
+    t.real("limits.torque_max_x", tunable, Some("N.m"), "roll torque limit", |m| m.core.params.limits.torque_max[0], |m, v| m.core.params.limits.torque_max[0] = v);
+    t.real("limits.torque_max_y", tunable, Some("N.m"), "pitch torque limit", |m| m.core.params.limits.torque_max[1], |m, v| m.core.params.limits.torque_max[1] = v);
+    t.real("limits.torque_max_z", tunable, Some("N.m"), "yaw torque limit", |m| m.core.params.limits.torque_max[2], |m, v| m.core.params.limits.torque_max[2] = v);
+    t.real("l", tunable, Some("m"), "arm length of the mixer", |m| m.core.params.mixer.l, |m, v| m.core.params.mixer.l = v);
+    t.real("C_T", tunable, Some("N.s2"), "rotor thrust coefficient of the mixer", |m| m.core.params.mixer.c_t, |m, v| m.core.params.mixer.c_t = v);
+    t.real("C_M", tunable, Some("N.m.s2"), "rotor drag-torque coefficient of the mixer", |m| m.core.params.mixer.c_m, |m, v| m.core.params.mixer.c_m = v);
+    t.real("omega_max", tunable, Some("rad/s"), "rotor speed limit of the mixer outputs", |m| m.core.params.omega_max, |m, v| m.core.params.omega_max = v);
+    channel_parameters!(t, 0, "x", "m");
+    channel_parameters!(t, 1, "y", "m");
+    channel_parameters!(t, 2, "z", "m");
+    channel_parameters!(t, 3, "phi", "rad");
+    channel_parameters!(t, 4, "theta", "rad");
+    channel_parameters!(t, 5, "psi", "rad");
+    t.finish()
+}
+
+impl Model for Controller {
+    const MODEL_IDENTIFIER: &'static str = "QuadrotorController";
+    const GUID: &'static str = "{8c4e1d2a-6b3f-4a5e-9c7d-1f2e3a4b5c6d}";
+    const DESCRIPTION: &'static str = "Composite global non-singular fast terminal sliding-mode \
+        quadrotor controller (TD + ESO + NFTSMC per channel) with PID-PID, NFTSMC and PD+ESO \
+        baselines";
+
+    fn variables() -> &'static [Variable<Self>] {
+        static TABLE: OnceLock<Vec<Variable<Controller>>> = OnceLock::new();
+        TABLE.get_or_init(table)
+    }
+
+    fn apply_parameters(&mut self) -> Result<(), ModelError> {
+        let p = &mut self.core.params;
+        p.kind = ControllerKind::from_code(self.kind).ok_or_else(|| ModelError {
+            variable: Some("controller"),
+            message: format!(
+                "= {} is not 1 (CGNFTSMC), 2 (NFTSMC), 3 (PD+ESO) or 4 (PID-PID)",
+                self.kind
+            ),
+        })?;
+        p.eso_method = Discretisation::from_code(self.eso_method).ok_or_else(|| ModelError {
+            variable: Some("eso_method"),
+            message: format!("= {} is not 1 (ZOH) or 2 (Euler)", self.eso_method),
+        })?;
+        p.validate().map_err(model_error)?;
+        self.fresh = false;
+        Ok(())
+    }
+
+    fn update_outputs(&mut self) -> Result<(), ModelError> {
+        self.refresh();
+        Ok(())
+    }
+
+    fn do_step(&mut self, _t: f64, h: f64) -> Result<(), ModelError> {
+        self.core.params.validate_step(h).map_err(model_error)?;
+        if !self.fresh {
+            self.refresh();
+        }
+        self.core.advance(&self.reference, &self.meas, &self.out, h);
+        self.fresh = false;
+        Ok(())
+    }
+}

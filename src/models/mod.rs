@@ -1,0 +1,20 @@
+//! The two shipped models. Each wraps the `quadcore` types (which know nothing of FMI) and
+//! declares its FMI variables once, in a table built by [`table::Table`].
+
+pub mod controller;
+pub mod plant;
+pub mod table;
+
+pub use controller::Controller;
+pub use plant::Plant;
+
+use crate::fmi::model::ModelError;
+use quadcore::ParamError;
+
+/// The core's typed error as the glue reports it (names the variable and the rule).
+pub(crate) fn model_error(e: ParamError) -> ModelError {
+    ModelError {
+        variable: None,
+        message: e.to_string(),
+    }
+}

@@ -1,0 +1,171 @@
+//! `QuadrotorPlant`: the paper's Newton–Euler quadrotor (z up, SPEC §2) as an FMI 2.0
+//! co-simulation model. No direct feedthrough: its outputs are its state at the communication
+//! point; `fmi2DoStep` integrates with RK4 over fixed sub-steps, inputs held.
+
+use std::sync::OnceLock;
+
+use serde::{Deserialize, Serialize};
+
+use super::model_error;
+use super::table::Table;
+use crate::fmi::model::{Dependencies, Model, ModelError, Variability, Variable};
+use quadcore::InputMode;
+
+/// The plant model.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Plant {
+    core: quadcore::Plant,
+    /// `input_mode` as set (validated at `apply_parameters`).
+    input_mode: i32,
+    /// False until the first step: until then (re)applying parameters resets the state to the
+    /// initial-state parameters.
+    started: bool,
+}
+
+impl Default for Plant {
+    fn default() -> Self {
+        let core = quadcore::Plant::default();
+        let input_mode = core.params.input_mode.code();
+        Self {
+            core,
+            input_mode,
+            started: false,
+        }
+    }
+}
+
+/// Declares the output and initial-state parameter of state component `$i`.
+macro_rules! state_variable {
+    ($t:ident, $i:literal, $name:literal, $unit:literal, $what:literal) => {
+        $t.output($name, Some($unit), $what, Dependencies::NoInputs, |m| {
+            m.core.state[$i]
+        });
+    };
+    (init $t:ident, $i:literal, $init:literal, $unit:literal, $what:literal) => {
+        $t.real(
+            $init,
+            Variability::Fixed,
+            Some($unit),
+            concat!("initial ", $what),
+            |m| m.core.params.initial[$i],
+            |m, v| m.core.params.initial[$i] = v,
+        );
+    };
+}
+
+#[rustfmt::skip]
+fn table() -> Vec<Variable<Plant>> {
+    let mut t = Table::<Plant>::default();
+    t.input("thrust", "N", "total thrust f (input_mode 1)", |m| m.core.input.force_torque[0], |m, v| m.core.input.force_torque[0] = v);
+    t.input("tau_x", "N.m", "roll torque (input_mode 1)", |m| m.core.input.force_torque[1], |m, v| m.core.input.force_torque[1] = v);
+    t.input("tau_y", "N.m", "pitch torque (input_mode 1)", |m| m.core.input.force_torque[2], |m, v| m.core.input.force_torque[2] = v);
+    t.input("tau_z", "N.m", "yaw torque (input_mode 1)", |m| m.core.input.force_torque[3], |m, v| m.core.input.force_torque[3] = v);
+    t.input("omega_1", "rad/s", "rotor 1 (front right) speed command (input_mode 2)", |m| m.core.input.omega[0], |m, v| m.core.input.omega[0] = v);
+    t.input("omega_2", "rad/s", "rotor 2 (rear right) speed command (input_mode 2)", |m| m.core.input.omega[1], |m, v| m.core.input.omega[1] = v);
+    t.input("omega_3", "rad/s", "rotor 3 (rear left) speed command (input_mode 2)", |m| m.core.input.omega[2], |m, v| m.core.input.omega[2] = v);
+    t.input("omega_4", "rad/s", "rotor 4 (front left) speed command (input_mode 2)", |m| m.core.input.omega[3], |m, v| m.core.input.omega[3] = v);
+    t.input("d_x", "m/s2", "disturbance acceleration d1 on x", |m| m.core.input.disturbance[0], |m, v| m.core.input.disturbance[0] = v);
+    t.input("d_y", "m/s2", "disturbance acceleration d2 on y", |m| m.core.input.disturbance[1], |m, v| m.core.input.disturbance[1] = v);
+    t.input("d_z", "m/s2", "disturbance acceleration d3 on z", |m| m.core.input.disturbance[2], |m, v| m.core.input.disturbance[2] = v);
+    t.input("d_phi", "rad/s2", "disturbance acceleration d4 on roll", |m| m.core.input.disturbance[3], |m, v| m.core.input.disturbance[3] = v);
+    t.input("d_theta", "rad/s2", "disturbance acceleration d5 on pitch", |m| m.core.input.disturbance[4], |m, v| m.core.input.disturbance[4] = v);
+    t.input("d_psi", "rad/s2", "disturbance acceleration d6 on yaw", |m| m.core.input.disturbance[5], |m, v| m.core.input.disturbance[5] = v);
+    state_variable!(t, 0, "x", "m", "position x");
+    state_variable!(t, 1, "y", "m", "position y");
+    state_variable!(t, 2, "z", "m", "position z (up)");
+    state_variable!(t, 3, "phi", "rad", "roll");
+    state_variable!(t, 4, "theta", "rad", "pitch");
+    state_variable!(t, 5, "psi", "rad", "yaw");
+    state_variable!(t, 6, "vx", "m/s", "velocity x");
+    state_variable!(t, 7, "vy", "m/s", "velocity y");
+    state_variable!(t, 8, "vz", "m/s", "velocity z");
+    state_variable!(t, 9, "phi_dot", "rad/s", "roll rate");
+    state_variable!(t, 10, "theta_dot", "rad/s", "pitch rate");
+    state_variable!(t, 11, "psi_dot", "rad/s", "yaw rate");
+    t.output("rotor_1", Some("rad/s"), "rotor 1 actual speed (input_mode 2 with motor lag)", Dependencies::NoInputs, |m| m.core.state[12]);
+    t.output("rotor_2", Some("rad/s"), "rotor 2 actual speed", Dependencies::NoInputs, |m| m.core.state[13]);
+    t.output("rotor_3", Some("rad/s"), "rotor 3 actual speed", Dependencies::NoInputs, |m| m.core.state[14]);
+    t.output("rotor_4", Some("rad/s"), "rotor 4 actual speed", Dependencies::NoInputs, |m| m.core.state[15]);
+    let tunable = Variability::Tunable;
+    let fixed = Variability::Fixed;
+    t.real("m", tunable, Some("kg"), "mass", |m| m.core.params.m, |m, v| m.core.params.m = v);
+    t.real("g", tunable, Some("m/s2"), "gravitational acceleration", |m| m.core.params.g, |m, v| m.core.params.g = v);
+    t.real("Ix", tunable, Some("kg.m2"), "moment of inertia about x", |m| m.core.params.inertia[0], |m, v| m.core.params.inertia[0] = v);
+    t.real("Iy", tunable, Some("kg.m2"), "moment of inertia about y", |m| m.core.params.inertia[1], |m, v| m.core.params.inertia[1] = v);
+    t.real("Iz", tunable, Some("kg.m2"), "moment of inertia about z", |m| m.core.params.inertia[2], |m, v| m.core.params.inertia[2] = v);
+    t.real("l", tunable, Some("m"), "arm length (rotor-speed mode mixer)", |m| m.core.params.mixer.l, |m, v| m.core.params.mixer.l = v);
+    t.real("k1", tunable, Some("N.s/m"), "translational drag on x", |m| m.core.params.drag[0], |m, v| m.core.params.drag[0] = v);
+    t.real("k2", tunable, Some("N.s/m"), "translational drag on y", |m| m.core.params.drag[1], |m, v| m.core.params.drag[1] = v);
+    t.real("k3", tunable, Some("N.s/m"), "translational drag on z", |m| m.core.params.drag[2], |m, v| m.core.params.drag[2] = v);
+    t.real("k4", tunable, Some("N.m.s"), "rotational drag on roll", |m| m.core.params.drag[3], |m, v| m.core.params.drag[3] = v);
+    t.real("k5", tunable, Some("N.m.s"), "rotational drag on pitch", |m| m.core.params.drag[4], |m, v| m.core.params.drag[4] = v);
+    t.real("k6", tunable, Some("N.m.s"), "rotational drag on yaw", |m| m.core.params.drag[5], |m, v| m.core.params.drag[5] = v);
+    t.real("C_T", tunable, Some("N.s2"), "rotor thrust coefficient (not in the paper)", |m| m.core.params.mixer.c_t, |m, v| m.core.params.mixer.c_t = v);
+    t.real("C_M", tunable, Some("N.m.s2"), "rotor drag-torque coefficient (not in the paper)", |m| m.core.params.mixer.c_m, |m, v| m.core.params.mixer.c_m = v);
+    t.integer("input_mode", fixed, "1 thrust and torques (the paper's simulation), 2 rotor speeds through the X mixer",
+        |m| m.input_mode, |m, v| m.input_mode = v);
+    t.real("omega_min", tunable, Some("rad/s"), "lowest rotor speed", |m| m.core.params.omega_min, |m, v| m.core.params.omega_min = v);
+    t.real("omega_max", tunable, Some("rad/s"), "highest rotor speed", |m| m.core.params.omega_max, |m, v| m.core.params.omega_max = v);
+    t.real("motor_tau", tunable, Some("s"), "first-order motor time constant (0: no lag)", |m| m.core.params.motor_tau, |m, v| m.core.params.motor_tau = v);
+    t.real("max_substep", tunable, Some("s"), "largest RK4 sub-step; a step h uses ceil(h/max_substep) equal sub-steps", |m| m.core.params.max_substep, |m, v| m.core.params.max_substep = v);
+    state_variable!(init t, 0, "init.x", "m", "position x");
+    state_variable!(init t, 1, "init.y", "m", "position y");
+    state_variable!(init t, 2, "init.z", "m", "position z (up)");
+    state_variable!(init t, 3, "init.phi", "rad", "roll");
+    state_variable!(init t, 4, "init.theta", "rad", "pitch");
+    state_variable!(init t, 5, "init.psi", "rad", "yaw");
+    state_variable!(init t, 6, "init.vx", "m/s", "velocity x");
+    state_variable!(init t, 7, "init.vy", "m/s", "velocity y");
+    state_variable!(init t, 8, "init.vz", "m/s", "velocity z");
+    state_variable!(init t, 9, "init.phi_dot", "rad/s", "roll rate");
+    state_variable!(init t, 10, "init.theta_dot", "rad/s", "pitch rate");
+    state_variable!(init t, 11, "init.psi_dot", "rad/s", "yaw rate");
+    t.finish()
+}
+
+impl Model for Plant {
+    const MODEL_IDENTIFIER: &'static str = "QuadrotorPlant";
+    const GUID: &'static str = "{3f9a7b1c-2d4e-4f60-8a1b-9c8d7e6f5a4b}";
+    const DESCRIPTION: &'static str = "Quadrotor Newton-Euler model (z up) with drag, \
+        disturbance inputs and an optional X-configuration rotor mixer";
+
+    fn variables() -> &'static [Variable<Self>] {
+        static TABLE: OnceLock<Vec<Variable<Plant>>> = OnceLock::new();
+        TABLE.get_or_init(table)
+    }
+
+    fn apply_parameters(&mut self) -> Result<(), ModelError> {
+        self.core.params.input_mode =
+            InputMode::from_code(self.input_mode).ok_or_else(|| ModelError {
+                variable: Some("input_mode"),
+                message: format!(
+                    "= {} is not 1 (thrust/torques) or 2 (rotor speeds)",
+                    self.input_mode
+                ),
+            })?;
+        self.core.params.validate().map_err(model_error)?;
+        if !self.started {
+            self.core.reset_state();
+        }
+        Ok(())
+    }
+
+    fn update_outputs(&mut self) -> Result<(), ModelError> {
+        Ok(())
+    }
+
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(), ModelError> {
+        let before = self.core.state;
+        self.core.step(h);
+        self.started = true;
+        if self.core.state.iter().all(|v| v.is_finite()) {
+            Ok(())
+        } else {
+            self.core.state = before;
+            Err(ModelError {
+                variable: None,
+                message: format!("the state became non-finite in the step from t = {t}"),
+            })
+        }
+    }
+}
