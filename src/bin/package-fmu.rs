@@ -8,7 +8,19 @@ use std::process::ExitCode;
 fn run() -> Result<(), String> {
     let mut args = std::env::args().skip(1);
     let (mut so, mut dll, mut out) = (None, None, None);
+    #[allow(unused_mut)]
+    let mut models: Vec<&'static quadrotor_fmu::fmi::ModelEntry> =
+        quadrotor_fmu::MODELS.iter().collect();
     while let Some(a) = args.next() {
+        if a == "--test-models" {
+            // Only for checking the glue with fmpy; needs `--features test-models`.
+            #[cfg(feature = "test-models")]
+            models.extend(quadrotor_fmu::fmi::test_models::TEST_MODELS);
+            #[cfg(not(feature = "test-models"))]
+            return Err("--test-models needs --features test-models".to_owned());
+            #[cfg(feature = "test-models")]
+            continue;
+        }
         let v = args.next().ok_or_else(|| format!("{a} needs a value"))?;
         match a.as_str() {
             "--linux64" => so = Some(PathBuf::from(v)),
@@ -24,11 +36,21 @@ fn run() -> Result<(), String> {
     };
     let read = |p: &PathBuf| std::fs::read(p).map_err(|e| format!("{}: {e}", p.display()));
     let (so_bytes, dll_bytes) = (read(&so)?, read(&dll)?);
-    if quadrotor_fmu::MODELS.is_empty() {
+    if models.is_empty() {
         return Err("no models registered in export_fmus! (src/lib.rs)".to_owned());
     }
     std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
-    for entry in quadrotor_fmu::MODELS {
+    for entry in models {
+        for (path, bytes) in [(&so, &so_bytes), (&dll, &dll_bytes)] {
+            let guid = entry.guid.as_bytes();
+            if !bytes.windows(guid.len()).any(|w| w == guid) {
+                return Err(format!(
+                    "{} does not contain the GUID of {} (stale build?)",
+                    path.display(),
+                    entry.model_identifier
+                ));
+            }
+        }
         let fmu = quadrotor_fmu::fmi::package::fmu_archive(entry, &so_bytes, &dll_bytes)
             .map_err(|e| format!("{}: {e}", entry.model_identifier))?;
         let path = out.join(format!("{}.fmu", entry.model_identifier));

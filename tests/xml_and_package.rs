@@ -1,0 +1,226 @@
+//! modelDescription.xml / documentation generation and deterministic FMU packaging.
+
+use quadrotor_fmu::fmi::package::{entry_names, fmu_archive};
+use quadrotor_fmu::fmi::test_models::{Echo, Integrator, TEST_MODELS};
+use quadrotor_fmu::fmi::{doc, units, xml, ModelEntry};
+use quick_xml::events::Event;
+use quick_xml::Reader;
+use std::collections::HashMap;
+
+/// The committed files must be what the code generates.
+#[test]
+fn committed_model_descriptions_are_up_to_date() {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/modelDescription");
+    for entry in quadrotor_fmu::MODELS {
+        let path = format!("{dir}/{}.xml", entry.model_identifier);
+        let generated = (entry.model_description)().expect("generate");
+        let committed = std::fs::read_to_string(&path).unwrap_or_default();
+        assert!(
+            committed == generated,
+            "{path} differs from the generated XML; regenerate with `cargo run --bin gen-xml`"
+        );
+    }
+}
+
+/// Every unit used by any model has a base-unit mapping.
+#[test]
+fn every_unit_is_mapped() {
+    for entry in quadrotor_fmu::MODELS.iter().chain(TEST_MODELS) {
+        (entry.model_description)().unwrap_or_else(|e| panic!("{}: {e}", entry.model_identifier));
+        (entry.documentation)().unwrap_or_else(|e| panic!("{}: {e}", entry.model_identifier));
+    }
+    assert!(units::base_unit("parsec").is_err());
+}
+
+type Elem = (String, HashMap<String, String>);
+
+#[allow(deprecated)]
+fn elements(xml: &str) -> Vec<Elem> {
+    let mut r = Reader::from_str(xml);
+    let mut out = Vec::new();
+    loop {
+        match r.read_event().expect("well-formed XML") {
+            Event::Start(e) | Event::Empty(e) => {
+                let name = e.name().into_inner().to_owned();
+                let attrs = e
+                    .attributes()
+                    .map(|a| {
+                        let a = a.unwrap();
+                        (
+                            a.key.into_inner().to_owned(),
+                            a.unescape_value().unwrap().into_owned(),
+                        )
+                    })
+                    .collect();
+                out.push((name, attrs));
+            }
+            Event::Eof => break,
+            _ => {}
+        }
+    }
+    out
+}
+
+fn find<'a>(els: &'a [Elem], name: &str) -> Vec<&'a HashMap<String, String>> {
+    els.iter()
+        .filter(|(n, _)| n == name)
+        .map(|(_, a)| a)
+        .collect()
+}
+
+#[test]
+fn integrator_model_description() {
+    let x = xml::model_description::<Integrator>().unwrap();
+    assert_eq!(
+        x,
+        xml::model_description::<Integrator>().unwrap(),
+        "deterministic"
+    );
+    assert!(!x.contains("generationDateAndTime"));
+    let els = elements(&x);
+    let root = find(&els, "fmiModelDescription")[0];
+    assert_eq!(root["fmiVersion"], "2.0");
+    assert_eq!(root["guid"], "{5a1f0e2c-0000-4000-8000-000000000001}");
+    assert_eq!(root["variableNamingConvention"], "structured");
+    assert_eq!(root["numberOfEventIndicators"], "0");
+    let cs = find(&els, "CoSimulation")[0];
+    assert_eq!(cs["modelIdentifier"], "TestIntegrator");
+    for (k, v) in [
+        ("canGetAndSetFMUstate", "true"),
+        ("canSerializeFMUstate", "true"),
+        ("canHandleVariableCommunicationStepSize", "true"),
+        ("providesDirectionalDerivative", "false"),
+        ("canInterpolateInputs", "false"),
+        ("maxOutputDerivativeOrder", "0"),
+        ("canRunAsynchronuously", "false"),
+    ] {
+        assert_eq!(cs[k], v, "{k}");
+    }
+    let de = find(&els, "DefaultExperiment")[0];
+    assert_eq!(
+        (&*de["startTime"], &*de["stopTime"], &*de["stepSize"]),
+        ("0", "40", "0.001")
+    );
+    let units: Vec<&str> = find(&els, "Unit")
+        .iter()
+        .map(|a| a["name"].as_str())
+        .collect();
+    assert_eq!(units, ["1", "m", "m/s"]);
+    let base = find(&els, "BaseUnit");
+    assert_eq!(base[1]["m"], "1");
+    assert_eq!((&*base[1]["m"], &*base[1]["s"]), ("1", "-1"));
+    let cats: Vec<&str> = find(&els, "Category")
+        .iter()
+        .map(|a| a["name"].as_str())
+        .collect();
+    for c in [
+        "logStatusWarning",
+        "logStatusDiscard",
+        "logStatusError",
+        "logStatusFatal",
+        "logAll",
+    ] {
+        assert!(cats.contains(&c), "{c}");
+    }
+    let sv = find(&els, "ScalarVariable");
+    assert_eq!(sv.len(), 11);
+    for (i, v) in sv.iter().enumerate() {
+        assert_eq!(v["valueReference"], i.to_string());
+    }
+    assert_eq!(sv[0]["causality"], "input");
+    assert!(!sv[0].contains_key("initial"));
+    assert_eq!(sv[2]["initial"], "exact");
+    assert_eq!(sv[1]["initial"], "calculated");
+    assert_eq!(sv[9]["causality"], "calculatedParameter");
+    assert!(
+        !sv[5].contains_key("description"),
+        "empty description omitted"
+    );
+    let reals = find(&els, "Real");
+    assert_eq!(reals[0]["start"], "1"); // u
+    assert_eq!(reals[0]["unit"], "m/s");
+    assert!(!reals[1].contains_key("start"), "outputs have no start");
+    assert_eq!(find(&els, "Integer")[0]["start"], "1"); // mode
+    assert_eq!(find(&els, "Boolean")[0]["start"], "false");
+    // ModelStructure: y (index 2) NoInputs -> "", ky (8) AllInputs -> "1", steps (9) -> ""
+    let unknowns = find(&els, "Unknown");
+    let outputs: Vec<(&str, &str)> = unknowns[..3]
+        .iter()
+        .map(|a| (a["index"].as_str(), a["dependencies"].as_str()))
+        .collect();
+    assert_eq!(outputs, [("2", ""), ("8", "1"), ("9", "")]);
+    let initial: Vec<&str> = unknowns[3..].iter().map(|a| a["index"].as_str()).collect();
+    assert_eq!(initial, ["2", "8", "9", "10"]);
+    assert!(unknowns[3..]
+        .iter()
+        .all(|a| !a.contains_key("dependencies")));
+}
+
+#[test]
+fn echo_dependencies_and_no_empty_containers() {
+    let x = xml::model_description::<Echo>().unwrap();
+    let els = elements(&x);
+    let deps: Vec<&str> = find(&els, "Unknown")[..3]
+        .iter()
+        .map(|a| a["dependencies"].as_str())
+        .collect();
+    assert_eq!(deps, ["1", "2", "3"]);
+    for empty in [
+        "<UnitDefinitions/>",
+        "<Outputs/>",
+        "<InitialUnknowns/>",
+        "<LogCategories/>",
+        "=\"\" ",
+    ] {
+        assert!(!x.contains(empty) || empty == "=\"\" ", "{empty}");
+    }
+}
+
+#[test]
+fn documentation_lists_the_variables() {
+    let html = doc::documentation::<Integrator>().unwrap();
+    assert!(html.starts_with("<!DOCTYPE html>"));
+    for needle in [
+        "<td>ky</td>",
+        "<td>m/s</td>",
+        "<td>calculatedParameter</td>",
+        "<td></td>",
+    ] {
+        assert!(html.contains(needle), "{needle}");
+    }
+    assert!(!html.contains("<td/>"));
+}
+
+fn entry() -> &'static ModelEntry {
+    &TEST_MODELS[0]
+}
+
+#[test]
+fn packaging_is_deterministic_and_complete() {
+    let so = b"\x7fELF fake shared object".to_vec();
+    let dll = b"MZ fake dll".to_vec();
+    let a = fmu_archive(entry(), &so, &dll).unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(1100));
+    let b = fmu_archive(entry(), &so, &dll).unwrap();
+    assert!(a == b, "two packagings differ");
+    let mut z = zip::ZipArchive::new(std::io::Cursor::new(a)).unwrap();
+    let names: Vec<String> = (0..z.len())
+        .map(|i| z.by_index(i).unwrap().name().unwrap().into_owned())
+        .collect();
+    assert_eq!(names, entry_names("TestIntegrator").to_vec());
+    use std::io::Read;
+    let mut md = String::new();
+    z.by_name("modelDescription.xml")
+        .unwrap()
+        .read_to_string(&mut md)
+        .unwrap();
+    assert_eq!(md, xml::model_description::<Integrator>().unwrap());
+    let mut bin = Vec::new();
+    z.by_name("binaries/linux64/TestIntegrator.so")
+        .unwrap()
+        .read_to_end(&mut bin)
+        .unwrap();
+    assert_eq!(bin, so);
+    let f = z.by_name("binaries/win64/TestIntegrator.dll").unwrap();
+    assert_eq!(f.unix_mode(), Some(0o100755));
+}
