@@ -22,6 +22,18 @@ fn committed_model_descriptions_are_up_to_date() {
     }
 }
 
+/// The committed interface table in docs/ must be what the code generates.
+#[test]
+fn committed_interface_table_is_up_to_date() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/docs/interface.md");
+    let generated = quadrotor_fmu::interface_markdown().expect("generate");
+    let committed = std::fs::read_to_string(path).unwrap_or_default();
+    assert!(
+        committed == generated,
+        "{path} differs from the generated table; regenerate with `cargo run --bin gen-xml`"
+    );
+}
+
 /// Every unit used by any model has a base-unit mapping.
 #[test]
 fn every_unit_is_mapped() {

@@ -1,4 +1,5 @@
-//! Writes `modelDescription/<modelIdentifier>.xml` for every exported model.
+//! Writes `modelDescription/<modelIdentifier>.xml` for every exported model, and
+//! `docs/interface.md` (every model's variable table in Markdown).
 //!
 //! Usage: `cargo run --bin gen-xml [-- --check] [DIR]` (DIR defaults to `modelDescription/` in
 //! the crate root). With `--check`, writes nothing and exits 1 if a file differs.
@@ -39,6 +40,27 @@ fn main() -> ExitCode {
         } else {
             println!("wrote {}", path.display());
         }
+    }
+    let md = match quadrotor_fmu::interface_markdown() {
+        Ok(m) => m,
+        Err(e) => {
+            eprintln!("gen-xml: interface table: {e}");
+            return ExitCode::FAILURE;
+        }
+    };
+    let md_path = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/interface.md"));
+    if check {
+        if std::fs::read_to_string(&md_path).ok().as_deref() != Some(md.as_str()) {
+            eprintln!("gen-xml: {} is out of date", md_path.display());
+            ok = false;
+        }
+    } else if let Err(e) = std::fs::create_dir_all(md_path.parent().unwrap_or(&dir))
+        .and_then(|()| std::fs::write(&md_path, md))
+    {
+        eprintln!("gen-xml: writing {}: {e}", md_path.display());
+        return ExitCode::FAILURE;
+    } else {
+        println!("wrote {}", md_path.display());
     }
     if ok {
         ExitCode::SUCCESS

@@ -66,3 +66,32 @@ pub fn documentation<M: Model>() -> Result<String, XmlError> {
     x.end("html")?;
     x.finish()
 }
+
+/// The variable table of model `M` as a Markdown section (for `docs/interface.md`).
+pub fn markdown<M: Model>() -> Result<String, XmlError> {
+    use core::fmt::Write as _;
+    check_table::<M>()?;
+    let default = M::default();
+    let mut s = String::new();
+    let cell = |t: &str| t.replace('|', "\\|");
+    // Writing to a String cannot fail.
+    let _ = writeln!(s, "## {}\n\n{}\n", M::MODEL_IDENTIFIER, M::DESCRIPTION);
+    let _ = writeln!(s, "GUID `{}`\n", M::GUID);
+    s.push_str("| vr | name | type | causality | variability | unit | start | description |\n");
+    s.push_str("|---:|---|---|---|---|---|---|---|\n");
+    for v in M::variables() {
+        let _ = writeln!(
+            s,
+            "| {} | `{}` | {} | {} | {} | {} | {} | {} |",
+            v.vr,
+            v.name,
+            type_name(&v.access),
+            causality_attr(v.causality),
+            variability_attr(v.variability),
+            v.unit.unwrap_or(""),
+            start_value(v, &default).as_deref().unwrap_or(""),
+            cell(v.description)
+        );
+    }
+    Ok(s)
+}

@@ -16,6 +16,8 @@ pub struct ModelEntry {
     pub model_description: fn() -> Result<String, xml::XmlError>,
     /// Generates `documentation/index.html`.
     pub documentation: fn() -> Result<String, xml::XmlError>,
+    /// Generates this model's section of `docs/interface.md`.
+    pub markdown: fn() -> Result<String, xml::XmlError>,
 }
 
 impl ModelEntry {
@@ -28,6 +30,7 @@ impl ModelEntry {
             new_slave: ModelSlave::<M>::boxed,
             model_description: xml::model_description::<M>,
             documentation: doc::documentation::<M>,
+            markdown: doc::markdown::<M>,
         }
     }
 }
