@@ -26,8 +26,8 @@ ROTOR_SPEEDS: tuple[str, ...] = ("omega_1", "omega_2", "omega_3", "omega_4")
 #: Disturbance accelerations (plant inputs).
 DISTURBANCE: tuple[str, ...] = tuple(f"d_{c}" for c in CHANNELS)
 
-#: Plant inputs the runner sets every step (force/torque mode).
-PLANT_INPUTS: tuple[str, ...] = COMMAND + DISTURBANCE
+#: Plant inputs the runner sets every step (rotor speeds matter only in rotor-speed mode).
+PLANT_INPUTS: tuple[str, ...] = COMMAND + ROTOR_SPEEDS + DISTURBANCE
 
 ESO_POS: tuple[str, ...] = tuple(f"eso.{c}.pos" for c in CHANNELS)
 ESO_VEL: tuple[str, ...] = tuple(f"eso.{c}.vel" for c in CHANNELS)

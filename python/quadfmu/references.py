@@ -7,12 +7,16 @@ whole grid ``t_k = k*h``, before the loop.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 
 from . import libm
+
+
+#: π/3 correctly rounded (= Rust's ``core::f64::consts::FRAC_PI_3``); ``math.pi / 3`` is one ulp
+#: below it, a difference the sliding-mode loops would amplify.
+FRAC_PI_3 = 1.0471975511965979
 
 
 def _stack(x: np.ndarray, y: np.ndarray, z: np.ndarray, psi: np.ndarray) -> np.ndarray:
@@ -33,7 +37,7 @@ class Helix:
     omega: float = 0.5
     climb: float = 0.2
     z0: float = 2.0
-    psi: float = math.pi / 3
+    psi: float = FRAC_PI_3
 
     def __call__(self, t) -> np.ndarray:
         t = _times(t)

@@ -5,7 +5,8 @@ Order at each communication point t_k (t_k computed as ``k*h``, never accumulate
 1. ``plant.getReal(pose + rates)``
 2. ``controller.setReal(reference(t_k) + pose + rates)`` (rates 0 in ``zero_velocity`` mode)
 3. ``controller.getReal(thrust tau_x tau_y tau_z + logged extras)``
-4. ``plant.setReal(thrust tau_x tau_y tau_z + d(t_k))``
+4. ``plant.setReal(thrust tau_x tau_y tau_z omega_1..4 + d(t_k))`` (the plant uses the rotor
+   speeds only in its rotor-speed input mode, ``plant.input_mode``)
 5. log the row for t_k
 6. ``plant.doStep(t_k, h)``, then ``controller.doStep(t_k, h)``
 
@@ -278,7 +279,10 @@ class CoSimulation:
         """Set a resolved assignment on its FMU (clearing that FMU's log first)."""
         fmu = self._fmu(assignment.target)
         fmu.log.clear()
-        fmu.set_value(assignment.variable, assignment.value)
+        try:
+            fmu.set_value(assignment.variable, assignment.value)
+        except FmuError as err:  # add the communication point to the FMU's message
+            raise FmuError(err.fmu, err.function, err.status, err.log_message, self.k * self.h) from None
 
     def _loop(self, k_start: int, k_end: int) -> None:
         """The hot loop: steps k_start .. k_end - 1, no name lookups, no allocations per step."""
@@ -307,8 +311,8 @@ class CoSimulation:
                 c_set(cc, c_in.vrs, c_in.n, c_in.buffer)
                 stage = 2
                 c_get(cc, c_out.vrs, c_out.n, c_out.buffer)
-                p_in_vals[:4] = c_vals[:4]
-                p_in_vals[4:] = dist[k]
+                p_in_vals[:8] = c_vals[:8]  # thrust, torques, rotor speeds
+                p_in_vals[8:] = dist[k]
                 stage = 3
                 p_set(pc, p_in.vrs, p_in.n, p_in.buffer)
                 plant_log[k] = p_vals
@@ -327,7 +331,7 @@ class CoSimulation:
             (self.plant, "fmi2GetReal(pose, rates)"),
             (self.controller, "fmi2SetReal(reference, pose, rates)"),
             (self.controller, "fmi2GetReal(outputs)"),
-            (self.plant, "fmi2SetReal(thrust, torques, disturbances)"),
+            (self.plant, "fmi2SetReal(thrust, torques, rotor speeds, disturbances)"),
             (self.plant, "fmi2DoStep"),
             (self.controller, "fmi2DoStep"),
         )[stage]

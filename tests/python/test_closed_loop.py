@@ -22,8 +22,13 @@ STOP = 40.0
 K_CHANGE = 20000  # t = 20 s
 
 #: |eso.<c>.dist - D_<c>| bound (m/s² for x, y, z; rad/s² for the angles) for CGNFTSMC on the
-#: paper scenario, on t >= 2 s excluding [T, T + 0.5 s) after each disturbance jump T = 10, 20, 30.
-ESO_BOUNDS = {"x": 0.05, "y": 0.05, "z": 0.05, "phi": 0.05, "theta": 0.05, "psi": 0.05}
+#: paper scenario, on t >= 2 s excluding [T, T + 0.5 s) after each disturbance jump T = 10, 20, 30
+#: (0.5 s is 10 time constants of the slowest ESO, psi with omega_o = 20).
+#: A linear ESO lags a ramping disturbance by 3·|dD/dt|/omega_o: during the sine on [20, 30)
+#: x, y: 3·0.25/25 = 0.030 (measured 0.0305), phi, theta: 3·0.1/50 = 0.006 (measured 0.020, the
+#: tail of the start-up transient at t ≈ 2.2 s), psi: 3·0.1/20 = 0.015 (0.0150), z: ramp 0.02/s,
+#: 3·0.02/25 = 0.0024 (0.0027). The bounds add a margin to these.
+ESO_BOUNDS = {"x": 0.04, "y": 0.04, "z": 0.005, "phi": 0.03, "theta": 0.03, "psi": 0.02}
 
 RunCache = Callable[[int], RunResult]
 

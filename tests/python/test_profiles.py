@@ -7,6 +7,7 @@ import math
 import numpy as np
 import pytest
 
+from quadfmu import libm
 from quadfmu.disturbances import Gust, Gusts, NoDisturbance, PaperDisturbance
 from quadfmu.references import FigureEight, Helix, Hover, Step
 from quadfmu.scenarios import SCENARIOS, get_scenario
@@ -19,14 +20,15 @@ def test_helix_matches_paper() -> None:
     np.testing.assert_allclose(ref[:, 0], np.cos(0.5 * t), rtol=0, atol=1e-15)
     np.testing.assert_allclose(ref[:, 1], np.sin(0.5 * t), rtol=0, atol=1e-15)
     np.testing.assert_allclose(ref[:, 2], 0.2 * t + 2.0, rtol=0, atol=1e-15)
-    assert np.all(ref[:, 3] == math.pi / 3)
+    assert np.all(ref[:, 3] == float.fromhex("0x1.0c152382d7366p+0"))  # pi/3 correctly rounded
     assert ref[0, 0] == 1.0 and ref[0, 1] == 0.0 and ref[0, 2] == 2.0
 
 
-def test_helix_uses_libm_bits() -> None:
+def test_helix_uses_the_libm_port() -> None:
     t = np.arange(1000) * 1e-3
     ref = Helix()(t)
-    assert all(ref[k, 0] == math.cos(0.5 * t[k]) for k in range(0, 1000, 37))
+    assert all(ref[k, 0] == libm.cos_scalar(0.5 * t[k]) for k in range(1000))
+    assert all(ref[k, 1] == libm.sin_scalar(0.5 * t[k]) for k in range(1000))
 
 
 def test_hover_and_step() -> None:
