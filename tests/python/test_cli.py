@@ -28,8 +28,11 @@ def test_refused_value_carries_the_fmu_message(fmu_dir: Path, tmp_path: Path) ->
     assert proc.returncode != 0
     line = proc.stderr.strip()
     assert "Traceback" not in line and len(line.splitlines()) == 1
-    assert "x.k1" in line and ("Discard" in line or "Error" in line)
-    assert line.count(":") >= 3, f"no FMU log message in {line!r}"
+    head, _, logged = line.partition(" returned ")
+    assert head.startswith("quadfmu: error: controller: fmi2")
+    status, _, message = logged.partition(": ")
+    assert status in ("Discard", "Error"), line
+    assert "x.k1" in message, f"the FMU's own message is missing from {line!r}"
 
 
 def test_json_output_parses(fmu_dir: Path, tmp_path: Path) -> None:

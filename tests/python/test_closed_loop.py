@@ -97,9 +97,21 @@ def test_eso_tracks_true_lumped_disturbance(paper_runs: RunCache) -> None:
         assert worst[c] <= ESO_BOUNDS[c], f"ESO {c}: max error {worst[c]:.4g} > {ESO_BOUNDS[c]}"
 
 
-def test_cgnftsmc_needs_no_velocity_input(paper_runs: RunCache, fmu_dir: Path) -> None:
-    sensorless = run(RunConfig(fmu_dir=fmu_dir, controller=1, step=H, stop=STOP, zero_velocity=True))
-    assert_identical(sensorless, paper_runs(1))
+@pytest.mark.parametrize("controller", [1, 3], ids=lambda c: CONTROLLER_LABELS[c])
+def test_observer_based_controllers_need_no_velocity_input(
+    paper_runs: RunCache, fmu_dir: Path, controller: int
+) -> None:
+    """CGNFTSMC (and PD+ESO) with every velocity input held at 0: the identical trajectory."""
+    sensorless = run(RunConfig(fmu_dir=fmu_dir, controller=controller, step=H, stop=STOP,
+                               zero_velocity=True))
+    assert_identical(sensorless, paper_runs(controller))
+
+
+def test_zero_velocity_option_reaches_the_controller(fmu_dir: Path) -> None:
+    """NFTSMC reads the rates, so zeroing them must change its run (the option is not a no-op)."""
+    normal = run(RunConfig(fmu_dir=fmu_dir, controller=2, step=H, stop=2.0))
+    zeroed = run(RunConfig(fmu_dir=fmu_dir, controller=2, step=H, stop=2.0, zero_velocity=True))
+    assert not np.array_equal(normal.data, zeroed.data)
 
 
 def test_gain_change_mid_run(paper_runs: RunCache, fmu_dir: Path) -> None:
