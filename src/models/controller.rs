@@ -343,7 +343,7 @@ impl Model for Controller {
         })?;
         p.eso_method = Discretisation::from_code(self.eso_method).ok_or_else(|| ModelError {
             variable: Some("eso_method"),
-            message: format!("= {} is not 1 (ZOH) or 2 (Euler)", self.eso_method),
+            message: format!("value {} is not 1 (ZOH) or 2 (Euler)", self.eso_method),
         })?;
         p.validate().map_err(model_error)?;
         self.fresh = false;
