@@ -337,7 +337,7 @@ impl Model for Controller {
         p.kind = ControllerKind::from_code(self.kind).ok_or_else(|| ModelError {
             variable: Some("controller"),
             message: format!(
-                "= {} is not 1 (CGNFTSMC), 2 (NFTSMC), 3 (PD+ESO) or 4 (PID-PID)",
+                "value {} is not 1 (CGNFTSMC), 2 (NFTSMC), 3 (PD+ESO) or 4 (PID-PID)",
                 self.kind
             ),
         })?;

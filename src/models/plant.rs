@@ -139,7 +139,7 @@ impl Model for Plant {
             InputMode::from_code(self.input_mode).ok_or_else(|| ModelError {
                 variable: Some("input_mode"),
                 message: format!(
-                    "= {} is not 1 (thrust/torques) or 2 (rotor speeds)",
+                    "value {} is not 1 (thrust/torques) or 2 (rotor speeds)",
                     self.input_mode
                 ),
             })?;
