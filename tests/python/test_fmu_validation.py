@@ -7,6 +7,7 @@ Needs: fmpy, fmu-manipulation-toolbox (fmutool), pefile, pytest.
 import ctypes
 import math
 import shutil
+import sys
 import subprocess
 import tempfile
 import zipfile
@@ -67,9 +68,11 @@ def test_fmpy_validation_reports_no_problems(fmu):
 
 def test_fmutool_check_reports_no_error(fmu):
     _, path = fmu
-    exe = shutil.which("fmutool")
-    if exe is None:
-        pytest.skip("fmutool (fmu-manipulation-toolbox) is not installed")
+    # fmutool comes with fmu-manipulation-toolbox (requirements.txt): look beside this
+    # interpreter first (a venv's bin/ need not be on PATH), then on PATH.
+    beside = Path(sys.executable).with_name("fmutool")
+    exe = str(beside) if beside.exists() else shutil.which("fmutool")
+    assert exe is not None, "fmutool missing: pip install -r requirements.txt"
     with tempfile.TemporaryDirectory() as tmp:
         # fmutool may write next to its working directory; keep that out of the tree.
         proc = subprocess.run(
