@@ -1,0 +1,152 @@
+/* Native smoke test of the packaged FMU binaries from C, independent of fmpy and Rust: loads
+ * binaries/linux64/<id>.so with dlopen (or, built with mingw-w64, binaries/win64/<id>.dll with
+ * LoadLibrary), passes a real variadic C logger, runs a closed loop (plant -> controller ->
+ * plant, a step reference, constant disturbances) and a few status checks, and prints the final
+ * plant state with %a (exact). Driven by tests/python/test_native_smoke.py.
+ *
+ * usage: fmu_smoke <controller library> <plant library> <steps>
+ */
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#ifdef _WIN32
+#include <windows.h>
+#define LOAD(p) ((void *)LoadLibraryA(p))
+#define SYM(h, n) ((void *)GetProcAddress((HMODULE)(h), n))
+#else
+#include <dlfcn.h>
+#define LOAD(p) dlopen(p, RTLD_NOW | RTLD_LOCAL)
+#define SYM(h, n) dlsym(h, n)
+#endif
+
+typedef void *fmi2Component;
+typedef unsigned int fmi2ValueReference;
+typedef int fmi2Status; /* 0 OK, 1 Warning, 2 Discard, 3 Error, 4 Fatal */
+typedef void (*fmi2CallbackLogger)(void *, const char *, fmi2Status, const char *, const char *, ...);
+typedef struct {
+    fmi2CallbackLogger logger;
+    void *(*allocateMemory)(size_t, size_t);
+    void (*freeMemory)(void *);
+    void (*stepFinished)(void *, fmi2Status);
+    void *componentEnvironment;
+} fmi2CallbackFunctions;
+
+typedef fmi2Component (*Instantiate)(const char *, int, const char *, const char *,
+                                     const fmi2CallbackFunctions *, int, int);
+typedef fmi2Status (*Setup)(fmi2Component, int, double, double, int, double);
+typedef fmi2Status (*Simple)(fmi2Component);
+typedef void (*Free)(fmi2Component);
+typedef fmi2Status (*RealIO)(fmi2Component, const fmi2ValueReference *, size_t, double *);
+typedef fmi2Status (*DoStep)(fmi2Component, double, double, int);
+
+static int messages = 0;
+static void logger(void *env, const char *inst, fmi2Status s, const char *cat, const char *fmt, ...) {
+    va_list ap;
+    (void)env;
+    (void)cat;
+    va_start(ap, fmt);
+    fprintf(stderr, "[%s %d] ", inst, s);
+    vfprintf(stderr, fmt, ap);
+    fputc('\n', stderr);
+    va_end(ap);
+    messages++;
+}
+
+struct Api {
+    Instantiate instantiate;
+    Setup setup;
+    Simple enter, exit, terminate;
+    Free free_instance;
+    RealIO get, set;
+    DoStep step;
+};
+
+static int load(const char *path, struct Api *a) {
+    void *h = LOAD(path);
+    if (!h) {
+        fprintf(stderr, "cannot load %s\n", path);
+        return 0;
+    }
+    a->instantiate = (Instantiate)SYM(h, "fmi2Instantiate");
+    a->setup = (Setup)SYM(h, "fmi2SetupExperiment");
+    a->enter = (Simple)SYM(h, "fmi2EnterInitializationMode");
+    a->exit = (Simple)SYM(h, "fmi2ExitInitializationMode");
+    a->terminate = (Simple)SYM(h, "fmi2Terminate");
+    a->free_instance = (Free)SYM(h, "fmi2FreeInstance");
+    a->get = (RealIO)SYM(h, "fmi2GetReal");
+    a->set = (RealIO)SYM(h, "fmi2SetReal");
+    a->step = (DoStep)SYM(h, "fmi2DoStep");
+    return a->instantiate && a->setup && a->enter && a->exit && a->terminate && a->free_instance &&
+           a->get && a->set && a->step;
+}
+
+#define CHECK(cond, what)                                   \
+    do {                                                    \
+        if (!(cond)) {                                      \
+            fprintf(stderr, "FAILED: %s\n", what);          \
+            return 1;                                       \
+        }                                                   \
+    } while (0)
+
+static const fmi2CallbackFunctions callbacks = {logger, calloc, free, NULL, NULL};
+
+static fmi2Component start(struct Api *a, const char *name, const char *guid) {
+    fmi2Component c = a->instantiate(name, 1 /* fmi2CoSimulation */, guid, NULL, &callbacks, 0, 1);
+    if (!c) return NULL;
+    if (a->setup(c, 0, 0.0, 0.0, 0, 0.0) || a->enter(c) || a->exit(c)) return NULL;
+    return c;
+}
+
+int main(int argc, char **argv) {
+    struct Api ca, pa;
+    int steps = argc > 3 ? atoi(argv[3]) : 2000;
+    CHECK(argc > 2, "usage: fmu_smoke <controller lib> <plant lib> [steps]");
+    CHECK(load(argv[1], &ca), "load controller library");
+    CHECK(load(argv[2], &pa), "load plant library");
+    /* A wrong GUID gives NULL and a log line. */
+    CHECK(ca.instantiate("bad", 1, "{00000000-0000-0000-0000-000000000000}", NULL, &callbacks, 0, 1) == NULL,
+          "wrong GUID refused");
+    CHECK(messages > 0, "wrong GUID logged");
+    fmi2Component ctrl = start(&ca, "controller", "{8c4e1d2a-6b3f-4a5e-9c7d-1f2e3a4b5c6d}");
+    fmi2Component plant = start(&pa, "plant", "{3f9a7b1c-2d4e-4f60-8a1b-9c8d7e6f5a4b}");
+    CHECK(ctrl && plant, "instantiate and initialise both FMUs");
+
+    /* Value references: controller inputs 0..15 (refs, pose, rates), outputs thrust..tau_z 16..19;
+     * plant inputs thrust..tau_z 0..3, d_x..d_psi 8..13, outputs x..psi_dot 14..25
+     * (docs/interface.md). */
+    fmi2ValueReference c_in[16], c_out[4] = {16, 17, 18, 19}, p_u[4] = {0, 1, 2, 3};
+    fmi2ValueReference p_d[6] = {8, 9, 10, 11, 12, 13}, p_y[12];
+    for (int i = 0; i < 16; i++) c_in[i] = (fmi2ValueReference)i;
+    for (int i = 0; i < 12; i++) p_y[i] = (fmi2ValueReference)(14 + i);
+    double d[6] = {0.5, -0.5, -2.0, 0.2, 0.2, 0.2};
+    CHECK(pa.set(plant, p_d, 6, d) == 0, "set disturbances");
+
+    double in[16], u[4], y[12];
+    const double h = 1e-3;
+    for (int k = 0; k < steps; k++) {
+        double t = k * h;
+        CHECK(pa.get(plant, p_y, 12, y) == 0, "plant getReal");
+        in[0] = 1.0; in[1] = 0.5; in[2] = 2.0; in[3] = 1.0; /* step reference, psi 1 rad */
+        memcpy(in + 4, y, sizeof y);
+        CHECK(ca.set(ctrl, c_in, 16, in) == 0, "controller setReal");
+        CHECK(ca.get(ctrl, c_out, 4, u) == 0, "controller getReal");
+        CHECK(pa.set(plant, p_u, 4, u) == 0, "plant setReal");
+        CHECK(pa.step(plant, t, h, 1) == 0, "plant doStep");
+        CHECK(ca.step(ctrl, t, h, 1) == 0, "controller doStep");
+    }
+    CHECK(pa.get(plant, p_y, 12, y) == 0, "final plant getReal");
+
+    /* A NaN input is discarded (2); an output cannot be set (3); a bad step is an error (3). */
+    double nan = strtod("nan", NULL);
+    fmi2ValueReference vr_x = 4, vr_thrust = 16;
+    CHECK(ca.set(ctrl, &vr_x, 1, &nan) == 2, "NaN input -> fmi2Discard");
+    CHECK(ca.set(ctrl, &vr_thrust, 1, u) == 3, "setting an output -> fmi2Error");
+    CHECK(pa.step(plant, 123.0, h, 1) == 3, "mismatched communication point -> fmi2Error");
+
+    ca.terminate(ctrl);
+    ca.free_instance(ctrl);
+    pa.free_instance(plant);
+    for (int i = 0; i < 12; i++) printf("%a\n", y[i]);
+    return 0;
+}

@@ -1,0 +1,55 @@
+"""The packaged binaries driven from C (tests/native/fmu_smoke.c): dlopen, a variadic C logger,
+a closed loop to a step reference, and status checks. The same source must also compile with
+mingw-w64 against the win64 import names (Wine 8.0, Debian 12's, cannot load Rust's DLLs:
+it lacks bcryptprimitives.dll, so the DLL is not run here)."""
+
+import shutil
+import subprocess
+import zipfile
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+SRC = ROOT / "tests/native/fmu_smoke.c"
+FMUS = {n: ROOT / f"target/fmu/{n}.fmu" for n in ("QuadrotorController", "QuadrotorPlant")}
+
+
+@pytest.fixture(scope="module")
+def libs(tmp_path_factory):
+    if not all(p.exists() for p in FMUS.values()):
+        pytest.skip("target/fmu/*.fmu absent: run ./build-fmu first")
+    out = tmp_path_factory.mktemp("native")
+    paths = {}
+    for name, fmu in FMUS.items():
+        with zipfile.ZipFile(fmu) as z:
+            z.extractall(out / name)
+        paths[name] = out / name / "binaries/linux64" / f"{name}.so"
+    return out, paths
+
+
+def test_c_host_runs_the_closed_loop(libs):
+    out, paths = libs
+    exe = out / "fmu_smoke"
+    subprocess.run(["gcc", "-O1", "-Wall", "-Wextra", "-Werror", "-o", str(exe), str(SRC), "-ldl"],
+                   check=True)
+    proc = subprocess.run(
+        [str(exe), str(paths["QuadrotorController"]), str(paths["QuadrotorPlant"]), "5000"],
+        capture_output=True, text=True, timeout=120,
+    )
+    assert proc.returncode == 0, proc.stderr
+    state = [float.fromhex(v) for v in proc.stdout.split()]
+    assert len(state) == 12
+    # 5 s after a step to (1, 0.5, 2), psi = 1 rad, under constant disturbances.
+    for got, want in zip(state[:3] + state[5:6], [1.0, 0.5, 2.0, 1.0]):
+        assert abs(got - want) < 0.01, state
+    # Every message went through the C logger, including the refused calls.
+    for needle in ("no model with GUID", "not finite", "cannot set output", "does not match"):
+        assert needle in proc.stderr, proc.stderr
+
+
+def test_c_host_compiles_for_win64(tmp_path):
+    if shutil.which("x86_64-w64-mingw32-gcc") is None:
+        pytest.fail("x86_64-w64-mingw32-gcc missing: apt-get install gcc-mingw-w64-x86-64")
+    subprocess.run(["x86_64-w64-mingw32-gcc", "-O1", "-Wall", "-Wextra", "-Werror", "-o",
+                    str(tmp_path / "fmu_smoke.exe"), str(SRC)], check=True)
