@@ -57,6 +57,16 @@ impl Controller {
     }
 }
 
+/// Declares an input stored at `m.$field`; setting it marks the output stale.
+macro_rules! input {
+    ($t:ident, $name:literal, $unit:literal, $what:literal, $($field:tt)+) => {
+        $t.input($name, $unit, $what, |m| m.$($field)+, |m, v| {
+            m.$($field)+ = v;
+            m.fresh = false;
+        });
+    };
+}
+
 /// Declares the parameters of channel `$i` named `$c`.
 macro_rules! channel_parameters {
     ($t:ident, $i:literal, $c:literal, $u:literal) => {
@@ -251,22 +261,22 @@ macro_rules! channel_outputs {
 fn table() -> Vec<Variable<Controller>> {
     let mut t = Table::<Controller>::default();
     // Inputs: reference, measured pose, measured rates.
-    t.input("x_ref", "m", "reference x", |m| m.reference.pos[0], |m, v| { m.reference.pos[0] = v; m.fresh = false });
-    t.input("y_ref", "m", "reference y", |m| m.reference.pos[1], |m, v| { m.reference.pos[1] = v; m.fresh = false });
-    t.input("z_ref", "m", "reference z (up)", |m| m.reference.pos[2], |m, v| { m.reference.pos[2] = v; m.fresh = false });
-    t.input("psi_ref", "rad", "reference yaw", |m| m.reference.psi, |m, v| { m.reference.psi = v; m.fresh = false });
-    t.input("x", "m", "measured x", |m| m.meas.pos[0], |m, v| { m.meas.pos[0] = v; m.fresh = false });
-    t.input("y", "m", "measured y", |m| m.meas.pos[1], |m, v| { m.meas.pos[1] = v; m.fresh = false });
-    t.input("z", "m", "measured z (up)", |m| m.meas.pos[2], |m, v| { m.meas.pos[2] = v; m.fresh = false });
-    t.input("phi", "rad", "measured roll", |m| m.meas.att[0], |m, v| { m.meas.att[0] = v; m.fresh = false });
-    t.input("theta", "rad", "measured pitch", |m| m.meas.att[1], |m, v| { m.meas.att[1] = v; m.fresh = false });
-    t.input("psi", "rad", "measured yaw", |m| m.meas.att[2], |m, v| { m.meas.att[2] = v; m.fresh = false });
-    t.input("vx", "m/s", "measured x velocity (PID-PID and NFTSMC only)", |m| m.meas.vel[0], |m, v| { m.meas.vel[0] = v; m.fresh = false });
-    t.input("vy", "m/s", "measured y velocity (PID-PID and NFTSMC only)", |m| m.meas.vel[1], |m, v| { m.meas.vel[1] = v; m.fresh = false });
-    t.input("vz", "m/s", "measured z velocity (PID-PID and NFTSMC only)", |m| m.meas.vel[2], |m, v| { m.meas.vel[2] = v; m.fresh = false });
-    t.input("phi_dot", "rad/s", "measured roll rate (PID-PID and NFTSMC only)", |m| m.meas.rate[0], |m, v| { m.meas.rate[0] = v; m.fresh = false });
-    t.input("theta_dot", "rad/s", "measured pitch rate (PID-PID and NFTSMC only)", |m| m.meas.rate[1], |m, v| { m.meas.rate[1] = v; m.fresh = false });
-    t.input("psi_dot", "rad/s", "measured yaw rate (PID-PID and NFTSMC only)", |m| m.meas.rate[2], |m, v| { m.meas.rate[2] = v; m.fresh = false });
+    input!(t, "x_ref", "m", "reference x", reference.pos[0]);
+    input!(t, "y_ref", "m", "reference y", reference.pos[1]);
+    input!(t, "z_ref", "m", "reference z (up)", reference.pos[2]);
+    input!(t, "psi_ref", "rad", "reference yaw", reference.psi);
+    input!(t, "x", "m", "measured x", meas.pos[0]);
+    input!(t, "y", "m", "measured y", meas.pos[1]);
+    input!(t, "z", "m", "measured z (up)", meas.pos[2]);
+    input!(t, "phi", "rad", "measured roll", meas.att[0]);
+    input!(t, "theta", "rad", "measured pitch", meas.att[1]);
+    input!(t, "psi", "rad", "measured yaw", meas.att[2]);
+    input!(t, "vx", "m/s", "measured x velocity (PID-PID and NFTSMC only)", meas.vel[0]);
+    input!(t, "vy", "m/s", "measured y velocity (PID-PID and NFTSMC only)", meas.vel[1]);
+    input!(t, "vz", "m/s", "measured z velocity (PID-PID and NFTSMC only)", meas.vel[2]);
+    input!(t, "phi_dot", "rad/s", "measured roll rate (PID-PID and NFTSMC only)", meas.rate[0]);
+    input!(t, "theta_dot", "rad/s", "measured pitch rate (PID-PID and NFTSMC only)", meas.rate[1]);
+    input!(t, "psi_dot", "rad/s", "measured yaw rate (PID-PID and NFTSMC only)", meas.rate[2]);
     // Outputs: the command for [t, t+h) and what produced it.
     let all = Dependencies::AllInputs;
     t.output("thrust", Some("N"), "total thrust f", all, |m| m.out.thrust);
