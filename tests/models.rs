@@ -170,3 +170,28 @@ fn plant_initial_state_parameters_set_the_start() {
     p.init();
     assert_eq!(p.real(vr::<Plant>("z")), 3.0);
 }
+
+#[test]
+fn parameters_set_in_one_call_are_validated_together() {
+    let c = Fmu::initialized::<Controller>();
+    let pq = vrs::<Controller>(&["theta.p", "theta.q"]);
+    let get = |c: &Fmu| {
+        let mut v = [0i32; 2];
+        unsafe { assert_eq!(fmi2GetInteger(c.c, pq.as_ptr(), 2, v.as_mut_ptr()), OK) };
+        v
+    };
+    // 7/5 → 5/3 passes through 5/5 = 1, which alone would be refused.
+    let new = [5, 3];
+    unsafe { assert_eq!(fmi2SetInteger(c.c, pq.as_ptr(), 2, new.as_ptr()), OK) };
+    assert_eq!(get(&c), [5, 3]);
+    // 7/3 is refused as a whole; both keep their values.
+    let bad = [7, 3];
+    unsafe { assert_eq!(fmi2SetInteger(c.c, pq.as_ptr(), 2, bad.as_ptr()), DISCARD) };
+    let msg = c.assert_logged("refused together");
+    assert!(msg.message.contains("theta.p, theta.q"), "{msg:?}");
+    assert_eq!(get(&c), [5, 3]);
+    // A call that fails part-way (an output in the list) restores what it had changed.
+    let mixed = vrs::<Controller>(&["x.k1", "thrust"]);
+    unsafe { assert_eq!(fmi2SetReal(c.c, mixed.as_ptr(), 2, [0.7, 1.0].as_ptr()), ERROR) };
+    assert_eq!(c.real(vr::<Controller>("x.k1")), 0.2);
+}

@@ -183,6 +183,14 @@ fn causality_name(c: Causality) -> &'static str {
 }
 
 /// Why `var` may not be set in `state`, if it may not (FMI 2.0 section 4.2.4).
+/// A parameter changed by the current `fmi2Set*` call while stepping.
+struct Undo<M: 'static, T> {
+    var: &'static Variable<M>,
+    set: fn(&mut M, T),
+    old: T,
+    new: T,
+}
+
 fn set_refusal<M>(var: &Variable<M>, state: State) -> Option<&'static str> {
     match (var.causality, var.variability) {
         (_, Variability::Constant) => Some("constants cannot be set"),
@@ -262,18 +270,26 @@ impl<M: Model> ModelSlave<M> {
         Status::Ok
     }
 
+    /// Set `values` at `vr`. A call is one transaction for the parameters it changes while
+    /// stepping: they are validated together once (so `x.p` and `x.q` can change together), and
+    /// if the model refuses the combination every one of them is restored (`fmi2Discard`). A call
+    /// that fails with `fmi2Error` part-way also restores the parameters it had changed.
     fn set<T: Scalar>(&mut self, ctx: &mut Ctx, vr: &[u32], values: &[T::C]) -> Status {
         let mut worst = Status::Ok;
+        // Parameters changed while stepping. Allocated only when a
+        // call sets a parameter after initialization, never for inputs.
+        let mut undo: Vec<Undo<M, T>> = Vec::new();
         for (&r, &c) in vr.iter().zip(values.iter()) {
             let var = match lookup::<M>(ctx, r) {
                 Ok(v) => v,
-                Err(s) => return s,
+                Err(s) => return self.rollback(&undo, s),
             };
             let Some((get, set)) = T::access(&var.access) else {
-                return mismatch(ctx, var, T::NAME);
+                let s = mismatch(ctx, var, T::NAME);
+                return self.rollback(&undo, s);
             };
             if let Some(reason) = set_refusal(var, ctx.state) {
-                return ctx.report(
+                let s = ctx.report(
                     Status::Error,
                     format_args!(
                         "cannot set {} {} (value reference {r}): {reason}",
@@ -281,12 +297,14 @@ impl<M: Model> ModelSlave<M> {
                         var.name
                     ),
                 );
+                return self.rollback(&undo, s);
             }
             let Some(set) = set else {
-                return ctx.report(
+                let s = ctx.report(
                     Status::Error,
                     format_args!("variable {} has no setter", var.name),
                 );
+                return self.rollback(&undo, s);
             };
             let v = T::from_c(c);
             if !v.is_finite() {
@@ -299,30 +317,62 @@ impl<M: Model> ModelSlave<M> {
             ctx.stale = true;
             let validate = var.causality == Causality::Parameter
                 && !matches!(ctx.state, State::Instantiated | State::InitializationMode);
-            if !validate {
-                set(&mut self.model, v);
-                continue;
+            if validate {
+                undo.push(Undo {
+                    var,
+                    set,
+                    old: get(&self.model),
+                    new: v,
+                });
             }
-            let old = get(&self.model);
             set(&mut self.model, v);
-            if let Err(e) = self.model.apply_parameters() {
-                set(&mut self.model, old);
-                if let Err(e2) = self.model.apply_parameters() {
-                    return ctx.report(
-                        Status::Error,
-                        format_args!(
-                            "{}: value {v} refused ({e}) and restoring {old} failed: {e2}",
-                            var.name
-                        ),
-                    );
-                }
-                worst = worst.max(ctx.report(
-                    Status::Discard,
-                    format_args!("{}: value {v} refused, {old} kept: {e}", var.name),
-                ));
+        }
+        if undo.is_empty() {
+            return worst;
+        }
+        match self.model.apply_parameters() {
+            Ok(()) => worst,
+            Err(e) => {
+                let status = self.rollback(&undo, Status::Discard);
+                let list = |f: &dyn Fn(&Undo<M, T>) -> String| {
+                    undo.iter().map(f).collect::<Vec<_>>().join(", ")
+                };
+                let names = list(&|u| u.var.name.to_owned());
+                let new = list(&|u| u.new.to_string());
+                let old = list(&|u| u.old.to_string());
+                let (value, restore) = if undo.len() == 1 {
+                    ("value", "")
+                } else {
+                    ("values", " (refused together)")
+                };
+                let failed = if status == Status::Error {
+                    "; restoring the old values failed too"
+                } else {
+                    ""
+                };
+                worst.max(ctx.report(
+                    status,
+                    format_args!(
+                        "{names}: {value} {new} refused{restore}, {old} kept: {e}{failed}"
+                    ),
+                ))
             }
         }
-        worst
+    }
+
+    /// Put back the parameters in `undo` (newest first) and re-apply them; `status`, or
+    /// `fmi2Error` if the model refuses even the old values.
+    fn rollback<T: Scalar>(&mut self, undo: &[Undo<M, T>], status: Status) -> Status {
+        if undo.is_empty() {
+            return status;
+        }
+        for u in undo.iter().rev() {
+            (u.set)(&mut self.model, u.old);
+        }
+        match self.model.apply_parameters() {
+            Ok(()) => status,
+            Err(_) => Status::Error,
+        }
     }
 
     fn snap(&self, ctx: &Ctx) -> Snapshot<M> {
