@@ -192,6 +192,11 @@ fn parameters_set_in_one_call_are_validated_together() {
     assert_eq!(get(&c), [5, 3]);
     // A call that fails part-way (an output in the list) restores what it had changed.
     let mixed = vrs::<Controller>(&["x.k1", "thrust"]);
-    unsafe { assert_eq!(fmi2SetReal(c.c, mixed.as_ptr(), 2, [0.7, 1.0].as_ptr()), ERROR) };
+    unsafe {
+        assert_eq!(
+            fmi2SetReal(c.c, mixed.as_ptr(), 2, [0.7, 1.0].as_ptr()),
+            ERROR
+        )
+    };
     assert_eq!(c.real(vr::<Controller>("x.k1")), 0.2);
 }
