@@ -142,16 +142,16 @@ mod tests {
 
     #[test]
     fn common_units() {
-        assert_eq!(base_unit("N.m").unwrap(), BaseUnit::new(1, 2, -2, 0));
-        assert_eq!(base_unit("m/s2").unwrap(), BaseUnit::new(0, 1, -2, 0));
-        assert_eq!(base_unit("rad/s2").unwrap(), BaseUnit::new(0, 0, -2, 1));
-        assert_eq!(base_unit("kg.m2").unwrap(), BaseUnit::new(1, 2, 0, 0));
-        assert_eq!(base_unit("N.s/m").unwrap(), BaseUnit::new(1, 0, -1, 0));
-        assert_eq!(base_unit("N.s2").unwrap(), BaseUnit::new(1, 1, 0, 0));
-        assert_eq!(base_unit("N.m.s2").unwrap(), BaseUnit::new(1, 2, 0, 0));
-        assert_eq!(base_unit("1/s").unwrap(), BaseUnit::new(0, 0, -1, 0));
-        assert_eq!(base_unit("s-1").unwrap(), BaseUnit::new(0, 0, -1, 0));
-        assert_eq!(base_unit("1").unwrap(), BaseUnit::default());
+        assert_eq!(base_unit("N.m"), Ok(BaseUnit::new(1, 2, -2, 0)));
+        assert_eq!(base_unit("m/s2"), Ok(BaseUnit::new(0, 1, -2, 0)));
+        assert_eq!(base_unit("rad/s2"), Ok(BaseUnit::new(0, 0, -2, 1)));
+        assert_eq!(base_unit("kg.m2"), Ok(BaseUnit::new(1, 2, 0, 0)));
+        assert_eq!(base_unit("N.s/m"), Ok(BaseUnit::new(1, 0, -1, 0)));
+        assert_eq!(base_unit("N.s2"), Ok(BaseUnit::new(1, 1, 0, 0)));
+        assert_eq!(base_unit("N.m.s2"), Ok(BaseUnit::new(1, 2, 0, 0)));
+        assert_eq!(base_unit("1/s"), Ok(BaseUnit::new(0, 0, -1, 0)));
+        assert_eq!(base_unit("s-1"), Ok(BaseUnit::new(0, 0, -1, 0)));
+        assert_eq!(base_unit("1"), Ok(BaseUnit::default()));
     }
 
     #[test]
