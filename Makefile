@@ -41,6 +41,7 @@ embedded:
 lint:
 	cargo fmt --all --check
 	cargo clippy --workspace --all-targets --all-features -- -D warnings
+	cargo clippy -p quadrotor-fmu --lib -- -D warnings  # the shipped binary's feature set
 
 rust-test:
 	cargo test --workspace --all-features
@@ -51,7 +52,7 @@ python-test: venv fmu
 
 # Regenerate modelDescription/*.xml from the variable tables.
 xml:
-	cargo run --quiet --bin gen-xml
+	cargo run --quiet --features tools --bin gen-xml
 
 clean:
 	cargo clean

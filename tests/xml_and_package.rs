@@ -17,7 +17,7 @@ fn committed_model_descriptions_are_up_to_date() {
         let committed = std::fs::read_to_string(&path).unwrap_or_default();
         assert!(
             committed == generated,
-            "{path} differs from the generated XML; regenerate with `cargo run --bin gen-xml`"
+            "{path} differs from the generated XML; regenerate with `make xml`"
         );
     }
 }
@@ -30,7 +30,7 @@ fn committed_interface_table_is_up_to_date() {
     let committed = std::fs::read_to_string(path).unwrap_or_default();
     assert!(
         committed == generated,
-        "{path} differs from the generated table; regenerate with `cargo run --bin gen-xml`"
+        "{path} differs from the generated table; regenerate with `make xml`"
     );
 }
 

@@ -1,8 +1,9 @@
 //! Writes `modelDescription/<modelIdentifier>.xml` for every exported model, and
 //! `docs/interface.md` (every model's variable table in Markdown).
 //!
-//! Usage: `cargo run --bin gen-xml [-- --check] [DIR]` (DIR defaults to `modelDescription/` in
-//! the crate root). With `--check`, writes nothing and exits 1 if a file differs.
+//! Usage: `cargo run --features tools --bin gen-xml [-- --check] [DIR]` (or `make xml`); DIR
+//! defaults to `modelDescription/` in the crate root. With `--check`, writes nothing and exits 1
+//! if a file differs.
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -65,7 +66,7 @@ fn main() -> ExitCode {
     if ok {
         ExitCode::SUCCESS
     } else {
-        eprintln!("gen-xml: run `cargo run --bin gen-xml` to regenerate");
+        eprintln!("gen-xml: run `make xml` to regenerate");
         ExitCode::FAILURE
     }
 }

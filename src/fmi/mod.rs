@@ -2,11 +2,13 @@
 //! logging, FMU state (de)serialization, `modelDescription.xml` and documentation generation,
 //! FMU packaging, and the exported C API.
 
+#[cfg(feature = "tools")]
 pub mod doc;
 pub mod exports;
 pub(crate) mod instance;
 pub mod log;
 pub mod model;
+#[cfg(feature = "tools")]
 pub mod package;
 pub mod registry;
 pub mod serial;
@@ -16,7 +18,9 @@ pub mod test_models;
 #[cfg(feature = "test-models")]
 pub mod testing;
 pub mod types;
+#[cfg(feature = "tools")]
 pub mod units;
+#[cfg(feature = "tools")]
 pub mod xml;
 
 pub use registry::ModelEntry;

@@ -4,6 +4,7 @@
 
 use super::instance::{ModelSlave, Slave};
 use super::model::Model;
+#[cfg(feature = "tools")]
 use super::{doc, xml};
 
 /// Everything the glue, the XML generator and the packager need to know about one model.
@@ -13,10 +14,13 @@ pub struct ModelEntry {
     pub description: &'static str,
     pub(crate) new_slave: fn() -> Box<dyn Slave>,
     /// Generates `modelDescription.xml`.
+    #[cfg(feature = "tools")]
     pub model_description: fn() -> Result<String, xml::XmlError>,
     /// Generates `documentation/index.html`.
+    #[cfg(feature = "tools")]
     pub documentation: fn() -> Result<String, xml::XmlError>,
     /// Generates this model's section of `docs/interface.md`.
+    #[cfg(feature = "tools")]
     pub markdown: fn() -> Result<String, xml::XmlError>,
 }
 
@@ -28,8 +32,11 @@ impl ModelEntry {
             guid: M::GUID,
             description: M::DESCRIPTION,
             new_slave: ModelSlave::<M>::boxed,
+            #[cfg(feature = "tools")]
             model_description: xml::model_description::<M>,
+            #[cfg(feature = "tools")]
             documentation: doc::documentation::<M>,
+            #[cfg(feature = "tools")]
             markdown: doc::markdown::<M>,
         }
     }
