@@ -58,7 +58,7 @@ impl Controller {
 }
 
 /// Declares an input stored at `m.$field`; setting it marks the output stale.
-macro_rules! input {
+macro_rules! stale_input {
     ($t:ident, $name:literal, $unit:literal, $what:literal, $($field:tt)+) => {
         $t.input($name, $unit, $what, |m| m.$($field)+, |m, v| {
             m.$($field)+ = v;
@@ -71,154 +71,25 @@ macro_rules! input {
 macro_rules! channel_parameters {
     ($t:ident, $i:literal, $c:literal, $u:literal) => {
         let tunable = Variability::Tunable;
-        $t.real(
-            concat!($c, ".alpha"),
-            tunable,
-            None,
-            "NFTSMC alpha > 0: weight of sig(e, m/n) in the surface S",
-            |m| m.core.params.channels[$i].tsm.alpha,
-            |m, v| m.core.params.channels[$i].tsm.alpha = v,
-        );
-        $t.real(
-            concat!($c, ".beta"),
-            tunable,
-            None,
-            "NFTSMC beta > 0: weight of sig(de/dt, p/q) in the surface S",
-            |m| m.core.params.channels[$i].tsm.beta,
-            |m, v| m.core.params.channels[$i].tsm.beta = v,
-        );
-        $t.integer(
-            concat!($c, ".m"),
-            tunable,
-            "NFTSMC exponent numerator m (positive odd), m/n >= p/q",
-            |m| m.core.params.channels[$i].tsm.m,
-            |m, v| m.core.params.channels[$i].tsm.m = v,
-        );
-        $t.integer(
-            concat!($c, ".n"),
-            tunable,
-            "NFTSMC exponent denominator n (positive odd)",
-            |m| m.core.params.channels[$i].tsm.n,
-            |m, v| m.core.params.channels[$i].tsm.n = v,
-        );
-        $t.integer(
-            concat!($c, ".p"),
-            tunable,
-            "NFTSMC exponent numerator p (positive odd), 1 < p/q < 2",
-            |m| m.core.params.channels[$i].tsm.p,
-            |m, v| m.core.params.channels[$i].tsm.p = v,
-        );
-        $t.integer(
-            concat!($c, ".q"),
-            tunable,
-            "NFTSMC exponent denominator q (positive odd)",
-            |m| m.core.params.channels[$i].tsm.q,
-            |m, v| m.core.params.channels[$i].tsm.q = v,
-        );
-        $t.real(
-            concat!($c, ".k1"),
-            tunable,
-            None,
-            "NFTSMC linear reaching gain k1 > 0",
-            |m| m.core.params.channels[$i].tsm.k1,
-            |m, v| m.core.params.channels[$i].tsm.k1 = v,
-        );
-        $t.real(
-            concat!($c, ".k2"),
-            tunable,
-            None,
-            "NFTSMC switching gain k2 > 0 (through sat(S, delta))",
-            |m| m.core.params.channels[$i].tsm.k2,
-            |m, v| m.core.params.channels[$i].tsm.k2 = v,
-        );
-        $t.real(
-            concat!($c, ".delta"),
-            tunable,
-            None,
-            "boundary-layer thickness delta > 0 of sat(S, delta)",
-            |m| m.core.params.channels[$i].tsm.delta,
-            |m, v| m.core.params.channels[$i].tsm.delta = v,
-        );
-        $t.real(
-            concat!($c, ".omega_o"),
-            tunable,
-            Some("rad/s"),
-            "ESO bandwidth omega_o > 0 (all observer poles at -omega_o)",
-            |m| m.core.params.channels[$i].eso.omega_o,
-            |m, v| m.core.params.channels[$i].eso.omega_o = v,
-        );
-        $t.real(
-            concat!($c, ".b0"),
-            tunable,
-            None,
-            "nominal input gain b0 > 0 (1/m or 1/I) of the ESO and the laws",
-            |m| m.core.params.channels[$i].eso.b0,
-            |m, v| m.core.params.channels[$i].eso.b0 = v,
-        );
-        $t.real(
-            concat!($c, ".td.r1"),
-            tunable,
-            Some(concat!($u, "/s2")),
-            "TD speed factor r1 > 0 (bound on the smoothed reference's acceleration)",
-            |m| m.core.params.channels[$i].td.r1,
-            |m, v| m.core.params.channels[$i].td.r1 = v,
-        );
-        $t.real(
-            concat!($c, ".td.r2"),
-            tunable,
-            Some(concat!($u, "/s3")),
-            "second TD speed factor r2 > 0 (bound on its jerk)",
-            |m| m.core.params.channels[$i].td.r2,
-            |m, v| m.core.params.channels[$i].td.r2 = v,
-        );
-        $t.real(
-            concat!($c, ".td.h0"),
-            tunable,
-            Some("s"),
-            "TD filter factor h0 > 0 (max(h0, h) is used)",
-            |m| m.core.params.channels[$i].td.h0,
-            |m, v| m.core.params.channels[$i].td.h0 = v,
-        );
-        $t.real(
-            concat!($c, ".omega_c"),
-            tunable,
-            Some("rad/s"),
-            "PD+ESO controller bandwidth omega_c > 0 (kp = omega_c^2, kd = 2 omega_c)",
-            |m| m.core.params.channels[$i].omega_c,
-            |m, v| m.core.params.channels[$i].omega_c = v,
-        );
-        $t.real(
-            concat!($c, ".pid.kp"),
-            tunable,
-            Some("1/s2"),
-            "PID-PID proportional gain kp >= 0 (acceleration units)",
-            |m| m.core.params.channels[$i].pid.kp,
-            |m, v| m.core.params.channels[$i].pid.kp = v,
-        );
-        $t.real(
-            concat!($c, ".pid.ki"),
-            tunable,
-            Some("1/s3"),
-            "PID-PID integral gain ki >= 0",
-            |m| m.core.params.channels[$i].pid.ki,
-            |m, v| m.core.params.channels[$i].pid.ki = v,
-        );
-        $t.real(
-            concat!($c, ".pid.kd"),
-            tunable,
-            Some("1/s"),
-            "PID-PID derivative gain kd >= 0 (on the measured rate)",
-            |m| m.core.params.channels[$i].pid.kd,
-            |m, v| m.core.params.channels[$i].pid.kd = v,
-        );
-        $t.real(
-            concat!($c, ".pid.i_limit"),
-            tunable,
-            Some(concat!($u, "/s2")),
-            "PID-PID anti-windup clamp on ki*integral(e) > 0",
-            |m| m.core.params.channels[$i].pid.i_limit,
-            |m, v| m.core.params.channels[$i].pid.i_limit = v,
-        );
+        real!($t, concat!($c, ".alpha"), tunable, None, "NFTSMC alpha > 0: weight of sig(e, m/n) in the surface S"; core.params.channels[$i].tsm.alpha);
+        real!($t, concat!($c, ".beta"), tunable, None, "NFTSMC beta > 0: weight of sig(de/dt, p/q) in the surface S"; core.params.channels[$i].tsm.beta);
+        integer!($t, concat!($c, ".m"), tunable, "NFTSMC exponent numerator m (positive odd), m/n >= p/q"; core.params.channels[$i].tsm.m);
+        integer!($t, concat!($c, ".n"), tunable, "NFTSMC exponent denominator n (positive odd)"; core.params.channels[$i].tsm.n);
+        integer!($t, concat!($c, ".p"), tunable, "NFTSMC exponent numerator p (positive odd), 1 < p/q < 2"; core.params.channels[$i].tsm.p);
+        integer!($t, concat!($c, ".q"), tunable, "NFTSMC exponent denominator q (positive odd)"; core.params.channels[$i].tsm.q);
+        real!($t, concat!($c, ".k1"), tunable, None, "NFTSMC linear reaching gain k1 > 0"; core.params.channels[$i].tsm.k1);
+        real!($t, concat!($c, ".k2"), tunable, None, "NFTSMC switching gain k2 > 0 (through sat(S, delta))"; core.params.channels[$i].tsm.k2);
+        real!($t, concat!($c, ".delta"), tunable, None, "boundary-layer thickness delta > 0 of sat(S, delta)"; core.params.channels[$i].tsm.delta);
+        real!($t, concat!($c, ".omega_o"), tunable, Some("rad/s"), "ESO bandwidth omega_o > 0 (all observer poles at -omega_o)"; core.params.channels[$i].eso.omega_o);
+        real!($t, concat!($c, ".b0"), tunable, None, "nominal input gain b0 > 0 (1/m or 1/I) of the ESO and the laws"; core.params.channels[$i].eso.b0);
+        real!($t, concat!($c, ".td.r1"), tunable, Some(concat!($u, "/s2")), "TD speed factor r1 > 0 (bound on the smoothed reference's acceleration)"; core.params.channels[$i].td.r1);
+        real!($t, concat!($c, ".td.r2"), tunable, Some(concat!($u, "/s3")), "second TD speed factor r2 > 0 (bound on its jerk)"; core.params.channels[$i].td.r2);
+        real!($t, concat!($c, ".td.h0"), tunable, Some("s"), "TD filter factor h0 > 0 (max(h0, h) is used)"; core.params.channels[$i].td.h0);
+        real!($t, concat!($c, ".omega_c"), tunable, Some("rad/s"), "PD+ESO controller bandwidth omega_c > 0 (kp = omega_c^2, kd = 2 omega_c)"; core.params.channels[$i].omega_c);
+        real!($t, concat!($c, ".pid.kp"), tunable, Some("1/s2"), "PID-PID proportional gain kp >= 0 (acceleration units)"; core.params.channels[$i].pid.kp);
+        real!($t, concat!($c, ".pid.ki"), tunable, Some("1/s3"), "PID-PID integral gain ki >= 0"; core.params.channels[$i].pid.ki);
+        real!($t, concat!($c, ".pid.kd"), tunable, Some("1/s"), "PID-PID derivative gain kd >= 0 (on the measured rate)"; core.params.channels[$i].pid.kd);
+        real!($t, concat!($c, ".pid.i_limit"), tunable, Some(concat!($u, "/s2")), "PID-PID anti-windup clamp on ki*integral(e) > 0"; core.params.channels[$i].pid.i_limit);
     };
 }
 
@@ -261,22 +132,22 @@ macro_rules! channel_outputs {
 fn table() -> Vec<Variable<Controller>> {
     let mut t = Table::<Controller>::default();
     // Inputs: reference, measured pose, measured rates.
-    input!(t, "x_ref", "m", "reference x", reference.pos[0]);
-    input!(t, "y_ref", "m", "reference y", reference.pos[1]);
-    input!(t, "z_ref", "m", "reference z (up)", reference.pos[2]);
-    input!(t, "psi_ref", "rad", "reference yaw", reference.psi);
-    input!(t, "x", "m", "measured x", meas.pos[0]);
-    input!(t, "y", "m", "measured y", meas.pos[1]);
-    input!(t, "z", "m", "measured z (up)", meas.pos[2]);
-    input!(t, "phi", "rad", "measured roll", meas.att[0]);
-    input!(t, "theta", "rad", "measured pitch", meas.att[1]);
-    input!(t, "psi", "rad", "measured yaw", meas.att[2]);
-    input!(t, "vx", "m/s", "measured x velocity (PID-PID and NFTSMC only)", meas.vel[0]);
-    input!(t, "vy", "m/s", "measured y velocity (PID-PID and NFTSMC only)", meas.vel[1]);
-    input!(t, "vz", "m/s", "measured z velocity (PID-PID and NFTSMC only)", meas.vel[2]);
-    input!(t, "phi_dot", "rad/s", "measured roll rate (PID-PID and NFTSMC only)", meas.rate[0]);
-    input!(t, "theta_dot", "rad/s", "measured pitch rate (PID-PID and NFTSMC only)", meas.rate[1]);
-    input!(t, "psi_dot", "rad/s", "measured yaw rate (PID-PID and NFTSMC only)", meas.rate[2]);
+    stale_input!(t, "x_ref", "m", "reference x", reference.pos[0]);
+    stale_input!(t, "y_ref", "m", "reference y", reference.pos[1]);
+    stale_input!(t, "z_ref", "m", "reference z (up)", reference.pos[2]);
+    stale_input!(t, "psi_ref", "rad", "reference yaw", reference.psi);
+    stale_input!(t, "x", "m", "measured x", meas.pos[0]);
+    stale_input!(t, "y", "m", "measured y", meas.pos[1]);
+    stale_input!(t, "z", "m", "measured z (up)", meas.pos[2]);
+    stale_input!(t, "phi", "rad", "measured roll", meas.att[0]);
+    stale_input!(t, "theta", "rad", "measured pitch", meas.att[1]);
+    stale_input!(t, "psi", "rad", "measured yaw", meas.att[2]);
+    stale_input!(t, "vx", "m/s", "measured x velocity (PID-PID and NFTSMC only)", meas.vel[0]);
+    stale_input!(t, "vy", "m/s", "measured y velocity (PID-PID and NFTSMC only)", meas.vel[1]);
+    stale_input!(t, "vz", "m/s", "measured z velocity (PID-PID and NFTSMC only)", meas.vel[2]);
+    stale_input!(t, "phi_dot", "rad/s", "measured roll rate (PID-PID and NFTSMC only)", meas.rate[0]);
+    stale_input!(t, "theta_dot", "rad/s", "measured pitch rate (PID-PID and NFTSMC only)", meas.rate[1]);
+    stale_input!(t, "psi_dot", "rad/s", "measured yaw rate (PID-PID and NFTSMC only)", meas.rate[2]);
     // Outputs: the command for [t, t+h) and what produced it.
     let all = Dependencies::AllInputs;
     t.output("thrust", Some("N"), "total thrust f", all, |m| m.out.thrust);
@@ -301,26 +172,22 @@ fn table() -> Vec<Variable<Controller>> {
     // Structural parameters.
     let fixed = Variability::Fixed;
     let tunable = Variability::Tunable;
-    t.integer("controller", fixed, "control law: 1 CGNFTSMC (TD+ESO+NFTSMC), 2 NFTSMC without ESO, 3 PD+ESO, 4 PID-PID",
-        |m| m.kind, |m, v| m.kind = v);
-    t.integer("eso_method", fixed, "ESO discretisation: 1 ZOH current observer (stable for any step), 2 forward Euler (needs omega_o*h < 2)",
-        |m| m.eso_method, |m, v| m.eso_method = v);
-    t.boolean("gravity_ff", fixed, "feed m*g forward in u_z (the z ESO then estimates the disturbance without gravity)",
-        |m| m.core.params.gravity_ff, |m, v| m.core.params.gravity_ff = v);
-    t.boolean("td_start_at_measurement", fixed, "start every TD at the first measurement (true) or at the first reference (false)",
-        |m| m.core.params.td_start_at_measurement, |m, v| m.core.params.td_start_at_measurement = v);
-    t.real("mass", tunable, Some("kg"), "nominal mass for the gravity feed-forward", |m| m.core.params.mass, |m, v| m.core.params.mass = v);
-    t.real("g", tunable, Some("m/s2"), "gravity for the feed-forward", |m| m.core.params.g, |m, v| m.core.params.g = v);
-    t.real("limits.thrust_min", tunable, Some("N"), "lowest thrust command (> 0)", |m| m.core.params.limits.thrust_min, |m, v| m.core.params.limits.thrust_min = v);
-    t.real("limits.thrust_max", tunable, Some("N"), "highest thrust command", |m| m.core.params.limits.thrust_max, |m, v| m.core.params.limits.thrust_max = v);
-    t.real("limits.tilt_max", tunable, Some("rad"), "largest commanded tilt of the thrust vector, in (0, pi/2)", |m| m.core.params.limits.tilt_max, |m, v| m.core.params.limits.tilt_max = v);
-    t.real("limits.torque_max_x", tunable, Some("N.m"), "roll torque limit", |m| m.core.params.limits.torque_max[0], |m, v| m.core.params.limits.torque_max[0] = v);
-    t.real("limits.torque_max_y", tunable, Some("N.m"), "pitch torque limit", |m| m.core.params.limits.torque_max[1], |m, v| m.core.params.limits.torque_max[1] = v);
-    t.real("limits.torque_max_z", tunable, Some("N.m"), "yaw torque limit", |m| m.core.params.limits.torque_max[2], |m, v| m.core.params.limits.torque_max[2] = v);
-    t.real("l", tunable, Some("m"), "arm length of the mixer", |m| m.core.params.mixer.l, |m, v| m.core.params.mixer.l = v);
-    t.real("C_T", tunable, Some("N.s2"), "rotor thrust coefficient of the mixer", |m| m.core.params.mixer.c_t, |m, v| m.core.params.mixer.c_t = v);
-    t.real("C_M", tunable, Some("N.m.s2"), "rotor drag-torque coefficient of the mixer", |m| m.core.params.mixer.c_m, |m, v| m.core.params.mixer.c_m = v);
-    t.real("omega_max", tunable, Some("rad/s"), "rotor speed limit of the mixer outputs", |m| m.core.params.omega_max, |m, v| m.core.params.omega_max = v);
+    integer!(t, "controller", fixed, "control law: 1 CGNFTSMC (TD+ESO+NFTSMC), 2 NFTSMC without ESO, 3 PD+ESO, 4 PID-PID"; kind);
+    integer!(t, "eso_method", fixed, "ESO discretisation: 1 ZOH current observer (stable for any step), 2 forward Euler (needs omega_o*h < 2)"; eso_method);
+    boolean!(t, "gravity_ff", fixed, "feed m*g forward in u_z (the z ESO then estimates the disturbance without gravity)"; core.params.gravity_ff);
+    boolean!(t, "td_start_at_measurement", fixed, "start every TD at the first measurement (true) or at the first reference (false)"; core.params.td_start_at_measurement);
+    real!(t, "mass", tunable, Some("kg"), "nominal mass for the gravity feed-forward"; core.params.mass);
+    real!(t, "g", tunable, Some("m/s2"), "gravity for the feed-forward"; core.params.g);
+    real!(t, "limits.thrust_min", tunable, Some("N"), "lowest thrust command (> 0)"; core.params.limits.thrust_min);
+    real!(t, "limits.thrust_max", tunable, Some("N"), "highest thrust command"; core.params.limits.thrust_max);
+    real!(t, "limits.tilt_max", tunable, Some("rad"), "largest commanded tilt of the thrust vector, in (0, pi/2)"; core.params.limits.tilt_max);
+    real!(t, "limits.torque_max_x", tunable, Some("N.m"), "roll torque limit"; core.params.limits.torque_max[0]);
+    real!(t, "limits.torque_max_y", tunable, Some("N.m"), "pitch torque limit"; core.params.limits.torque_max[1]);
+    real!(t, "limits.torque_max_z", tunable, Some("N.m"), "yaw torque limit"; core.params.limits.torque_max[2]);
+    real!(t, "l", tunable, Some("m"), "arm length of the mixer"; core.params.mixer.l);
+    real!(t, "C_T", tunable, Some("N.s2"), "rotor thrust coefficient of the mixer"; core.params.mixer.c_t);
+    real!(t, "C_M", tunable, Some("N.m.s2"), "rotor drag-torque coefficient of the mixer"; core.params.mixer.c_m);
+    real!(t, "omega_max", tunable, Some("rad/s"), "rotor speed limit of the mixer outputs"; core.params.omega_max);
     channel_parameters!(t, 0, "x", "m");
     channel_parameters!(t, 1, "y", "m");
     channel_parameters!(t, 2, "z", "m");

@@ -1,9 +1,10 @@
 //! The two shipped models. Each wraps the `quadcore` types (which know nothing of FMI) and
 //! declares its FMI variables once, in a table built by [`table::Table`].
 
+#[macro_use]
+pub mod table;
 pub mod controller;
 pub mod plant;
-pub mod table;
 
 pub use controller::Controller;
 pub use plant::Plant;

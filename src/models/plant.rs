@@ -42,34 +42,28 @@ macro_rules! state_variable {
         });
     };
     (init $t:ident, $i:literal, $init:literal, $unit:literal, $what:literal) => {
-        $t.real(
-            $init,
-            Variability::Fixed,
-            Some($unit),
-            concat!("initial ", $what),
-            |m| m.core.params.initial[$i],
-            |m, v| m.core.params.initial[$i] = v,
-        );
+        real!($t, $init, Variability::Fixed, Some($unit), concat!("initial ", $what);
+            core.params.initial[$i]);
     };
 }
 
 #[rustfmt::skip]
 fn table() -> Vec<Variable<Plant>> {
     let mut t = Table::<Plant>::default();
-    t.input("thrust", "N", "total thrust f (input_mode 1)", |m| m.core.input.force_torque[0], |m, v| m.core.input.force_torque[0] = v);
-    t.input("tau_x", "N.m", "roll torque (input_mode 1)", |m| m.core.input.force_torque[1], |m, v| m.core.input.force_torque[1] = v);
-    t.input("tau_y", "N.m", "pitch torque (input_mode 1)", |m| m.core.input.force_torque[2], |m, v| m.core.input.force_torque[2] = v);
-    t.input("tau_z", "N.m", "yaw torque (input_mode 1)", |m| m.core.input.force_torque[3], |m, v| m.core.input.force_torque[3] = v);
-    t.input("omega_1", "rad/s", "rotor 1 (front right) speed command (input_mode 2)", |m| m.core.input.omega[0], |m, v| m.core.input.omega[0] = v);
-    t.input("omega_2", "rad/s", "rotor 2 (rear right) speed command (input_mode 2)", |m| m.core.input.omega[1], |m, v| m.core.input.omega[1] = v);
-    t.input("omega_3", "rad/s", "rotor 3 (rear left) speed command (input_mode 2)", |m| m.core.input.omega[2], |m, v| m.core.input.omega[2] = v);
-    t.input("omega_4", "rad/s", "rotor 4 (front left) speed command (input_mode 2)", |m| m.core.input.omega[3], |m, v| m.core.input.omega[3] = v);
-    t.input("d_x", "m/s2", "disturbance acceleration d1 on x", |m| m.core.input.disturbance[0], |m, v| m.core.input.disturbance[0] = v);
-    t.input("d_y", "m/s2", "disturbance acceleration d2 on y", |m| m.core.input.disturbance[1], |m, v| m.core.input.disturbance[1] = v);
-    t.input("d_z", "m/s2", "disturbance acceleration d3 on z", |m| m.core.input.disturbance[2], |m, v| m.core.input.disturbance[2] = v);
-    t.input("d_phi", "rad/s2", "disturbance acceleration d4 on roll", |m| m.core.input.disturbance[3], |m, v| m.core.input.disturbance[3] = v);
-    t.input("d_theta", "rad/s2", "disturbance acceleration d5 on pitch", |m| m.core.input.disturbance[4], |m, v| m.core.input.disturbance[4] = v);
-    t.input("d_psi", "rad/s2", "disturbance acceleration d6 on yaw", |m| m.core.input.disturbance[5], |m, v| m.core.input.disturbance[5] = v);
+    input!(t, "thrust", "N", "total thrust f (input_mode 1)"; core.input.force_torque[0]);
+    input!(t, "tau_x", "N.m", "roll torque (input_mode 1)"; core.input.force_torque[1]);
+    input!(t, "tau_y", "N.m", "pitch torque (input_mode 1)"; core.input.force_torque[2]);
+    input!(t, "tau_z", "N.m", "yaw torque (input_mode 1)"; core.input.force_torque[3]);
+    input!(t, "omega_1", "rad/s", "rotor 1 (front right) speed command (input_mode 2)"; core.input.omega[0]);
+    input!(t, "omega_2", "rad/s", "rotor 2 (rear right) speed command (input_mode 2)"; core.input.omega[1]);
+    input!(t, "omega_3", "rad/s", "rotor 3 (rear left) speed command (input_mode 2)"; core.input.omega[2]);
+    input!(t, "omega_4", "rad/s", "rotor 4 (front left) speed command (input_mode 2)"; core.input.omega[3]);
+    input!(t, "d_x", "m/s2", "disturbance acceleration d1 on x"; core.input.disturbance[0]);
+    input!(t, "d_y", "m/s2", "disturbance acceleration d2 on y"; core.input.disturbance[1]);
+    input!(t, "d_z", "m/s2", "disturbance acceleration d3 on z"; core.input.disturbance[2]);
+    input!(t, "d_phi", "rad/s2", "disturbance acceleration d4 on roll"; core.input.disturbance[3]);
+    input!(t, "d_theta", "rad/s2", "disturbance acceleration d5 on pitch"; core.input.disturbance[4]);
+    input!(t, "d_psi", "rad/s2", "disturbance acceleration d6 on yaw"; core.input.disturbance[5]);
     state_variable!(t, 0, "x", "m", "position x");
     state_variable!(t, 1, "y", "m", "position y");
     state_variable!(t, 2, "z", "m", "position z (up)");
@@ -88,26 +82,25 @@ fn table() -> Vec<Variable<Plant>> {
     t.output("rotor_4", Some("rad/s"), "rotor 4 actual speed", Dependencies::NoInputs, |m| m.core.state[15]);
     let tunable = Variability::Tunable;
     let fixed = Variability::Fixed;
-    t.real("m", tunable, Some("kg"), "mass", |m| m.core.params.m, |m, v| m.core.params.m = v);
-    t.real("g", tunable, Some("m/s2"), "gravitational acceleration", |m| m.core.params.g, |m, v| m.core.params.g = v);
-    t.real("Ix", tunable, Some("kg.m2"), "moment of inertia about x", |m| m.core.params.inertia[0], |m, v| m.core.params.inertia[0] = v);
-    t.real("Iy", tunable, Some("kg.m2"), "moment of inertia about y", |m| m.core.params.inertia[1], |m, v| m.core.params.inertia[1] = v);
-    t.real("Iz", tunable, Some("kg.m2"), "moment of inertia about z", |m| m.core.params.inertia[2], |m, v| m.core.params.inertia[2] = v);
-    t.real("l", tunable, Some("m"), "arm length (rotor-speed mode mixer)", |m| m.core.params.mixer.l, |m, v| m.core.params.mixer.l = v);
-    t.real("k1", tunable, Some("N.s/m"), "translational drag on x", |m| m.core.params.drag[0], |m, v| m.core.params.drag[0] = v);
-    t.real("k2", tunable, Some("N.s/m"), "translational drag on y", |m| m.core.params.drag[1], |m, v| m.core.params.drag[1] = v);
-    t.real("k3", tunable, Some("N.s/m"), "translational drag on z", |m| m.core.params.drag[2], |m, v| m.core.params.drag[2] = v);
-    t.real("k4", tunable, Some("N.m.s"), "rotational drag on roll", |m| m.core.params.drag[3], |m, v| m.core.params.drag[3] = v);
-    t.real("k5", tunable, Some("N.m.s"), "rotational drag on pitch", |m| m.core.params.drag[4], |m, v| m.core.params.drag[4] = v);
-    t.real("k6", tunable, Some("N.m.s"), "rotational drag on yaw", |m| m.core.params.drag[5], |m, v| m.core.params.drag[5] = v);
-    t.real("C_T", tunable, Some("N.s2"), "rotor thrust coefficient (not in the paper)", |m| m.core.params.mixer.c_t, |m, v| m.core.params.mixer.c_t = v);
-    t.real("C_M", tunable, Some("N.m.s2"), "rotor drag-torque coefficient (not in the paper)", |m| m.core.params.mixer.c_m, |m, v| m.core.params.mixer.c_m = v);
-    t.integer("input_mode", fixed, "1 thrust and torques (the paper's simulation), 2 rotor speeds through the X mixer",
-        |m| m.input_mode, |m, v| m.input_mode = v);
-    t.real("omega_min", tunable, Some("rad/s"), "lowest rotor speed", |m| m.core.params.omega_min, |m, v| m.core.params.omega_min = v);
-    t.real("omega_max", tunable, Some("rad/s"), "highest rotor speed", |m| m.core.params.omega_max, |m, v| m.core.params.omega_max = v);
-    t.real("motor_tau", tunable, Some("s"), "first-order motor time constant (0: no lag)", |m| m.core.params.motor_tau, |m, v| m.core.params.motor_tau = v);
-    t.real("max_substep", tunable, Some("s"), "largest RK4 sub-step; a step h uses ceil(h/max_substep) equal sub-steps", |m| m.core.params.max_substep, |m, v| m.core.params.max_substep = v);
+    real!(t, "m", tunable, Some("kg"), "mass"; core.params.m);
+    real!(t, "g", tunable, Some("m/s2"), "gravitational acceleration"; core.params.g);
+    real!(t, "Ix", tunable, Some("kg.m2"), "moment of inertia about x"; core.params.inertia[0]);
+    real!(t, "Iy", tunable, Some("kg.m2"), "moment of inertia about y"; core.params.inertia[1]);
+    real!(t, "Iz", tunable, Some("kg.m2"), "moment of inertia about z"; core.params.inertia[2]);
+    real!(t, "l", tunable, Some("m"), "arm length (rotor-speed mode mixer)"; core.params.mixer.l);
+    real!(t, "k1", tunable, Some("N.s/m"), "translational drag on x"; core.params.drag[0]);
+    real!(t, "k2", tunable, Some("N.s/m"), "translational drag on y"; core.params.drag[1]);
+    real!(t, "k3", tunable, Some("N.s/m"), "translational drag on z"; core.params.drag[2]);
+    real!(t, "k4", tunable, Some("N.m.s"), "rotational drag on roll"; core.params.drag[3]);
+    real!(t, "k5", tunable, Some("N.m.s"), "rotational drag on pitch"; core.params.drag[4]);
+    real!(t, "k6", tunable, Some("N.m.s"), "rotational drag on yaw"; core.params.drag[5]);
+    real!(t, "C_T", tunable, Some("N.s2"), "rotor thrust coefficient (not in the paper)"; core.params.mixer.c_t);
+    real!(t, "C_M", tunable, Some("N.m.s2"), "rotor drag-torque coefficient (not in the paper)"; core.params.mixer.c_m);
+    integer!(t, "input_mode", fixed, "1 thrust and torques (the paper's simulation), 2 rotor speeds through the X mixer"; input_mode);
+    real!(t, "omega_min", tunable, Some("rad/s"), "lowest rotor speed"; core.params.omega_min);
+    real!(t, "omega_max", tunable, Some("rad/s"), "highest rotor speed"; core.params.omega_max);
+    real!(t, "motor_tau", tunable, Some("s"), "first-order motor time constant (0: no lag)"; core.params.motor_tau);
+    real!(t, "max_substep", tunable, Some("s"), "largest RK4 sub-step; a step h uses ceil(h/max_substep) equal sub-steps"; core.params.max_substep);
     state_variable!(init t, 0, "init.x", "m", "position x");
     state_variable!(init t, 1, "init.y", "m", "position y");
     state_variable!(init t, 2, "init.z", "m", "position z (up)");

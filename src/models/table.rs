@@ -83,15 +83,15 @@ impl<M: 'static> Table<M> {
         )
     }
 
-    /// A Real parameter (`fixed` or `tunable`).
-    pub fn real(
+    /// A parameter (`fixed` or `tunable`); see the [`real!`], [`integer!`] and [`boolean!`]
+    /// macros, which build `access` from one field path.
+    pub fn parameter(
         &mut self,
         name: &'static str,
         variability: Variability,
         unit: Option<&'static str>,
         description: &'static str,
-        get: fn(&M) -> f64,
-        set: fn(&mut M, f64),
+        access: Access<M>,
     ) -> u32 {
         self.push(
             name,
@@ -100,60 +100,50 @@ impl<M: 'static> Table<M> {
             unit,
             description,
             Dependencies::NoInputs,
-            Access::Real {
-                get,
-                set: Some(set),
-            },
-        )
-    }
-
-    /// An Integer parameter.
-    pub fn integer(
-        &mut self,
-        name: &'static str,
-        variability: Variability,
-        description: &'static str,
-        get: fn(&M) -> i32,
-        set: fn(&mut M, i32),
-    ) -> u32 {
-        self.push(
-            name,
-            Causality::Parameter,
-            variability,
-            None,
-            description,
-            Dependencies::NoInputs,
-            Access::Integer {
-                get,
-                set: Some(set),
-            },
-        )
-    }
-
-    /// A Boolean parameter.
-    pub fn boolean(
-        &mut self,
-        name: &'static str,
-        variability: Variability,
-        description: &'static str,
-        get: fn(&M) -> bool,
-        set: fn(&mut M, bool),
-    ) -> u32 {
-        self.push(
-            name,
-            Causality::Parameter,
-            variability,
-            None,
-            description,
-            Dependencies::NoInputs,
-            Access::Boolean {
-                get,
-                set: Some(set),
-            },
+            access,
         )
     }
 
     pub fn finish(self) -> Vec<Variable<M>> {
         self.vars
     }
+}
+
+/// `input!(t, name, unit, description; field.path)`: a continuous Real input stored at
+/// `m.field.path`.
+macro_rules! input {
+    ($t:ident, $name:expr, $unit:expr, $what:expr; $($field:tt)+) => {
+        $t.input($name, $unit, $what, |m| m.$($field)+, |m, v| m.$($field)+ = v)
+    };
+}
+
+/// `real!(t, name, variability, unit, description; field.path)`: a Real parameter stored at
+/// `m.field.path`, named once, with its getter and setter generated from the one path.
+macro_rules! real {
+    ($t:ident, $name:expr, $var:expr, $unit:expr, $what:expr; $($field:tt)+) => {
+        $t.parameter($name, $var, $unit, $what, $crate::fmi::model::Access::Real {
+            get: |m| m.$($field)+,
+            set: Some(|m, v| m.$($field)+ = v),
+        })
+    };
+}
+
+/// `integer!(t, name, variability, description; field.path)`: as [`real!`] for an Integer.
+macro_rules! integer {
+    ($t:ident, $name:expr, $var:expr, $what:expr; $($field:tt)+) => {
+        $t.parameter($name, $var, None, $what, $crate::fmi::model::Access::Integer {
+            get: |m| m.$($field)+,
+            set: Some(|m, v| m.$($field)+ = v),
+        })
+    };
+}
+
+/// `boolean!(t, name, variability, description; field.path)`: as [`real!`] for a Boolean.
+macro_rules! boolean {
+    ($t:ident, $name:expr, $var:expr, $what:expr; $($field:tt)+) => {
+        $t.parameter($name, $var, None, $what, $crate::fmi::model::Access::Boolean {
+            get: |m| m.$($field)+,
+            set: Some(|m, v| m.$($field)+ = v),
+        })
+    };
 }
