@@ -149,12 +149,12 @@ pub struct ControllerParams {
 
 fn position_channel(k1: f64, r1: f64) -> ChannelParams {
     ChannelParams {
-        // TD: 3 m/s² and 30 m/s³ bounds on the smoothed reference's acceleration and jerk;
-        // h0 = 20 ms of filtering.
+        // TD: r1 bounds the smoothed reference's acceleration, r2 = 10·r1 its jerk; h0 = 2 ms
+        // keeps the lag small (≈ 2·h0·c in the linear zone, c²/(2·r1) outside it).
         td: TdParams {
             r1,
             r2: 10.0 * r1,
-            h0: 0.005,
+            h0: 0.002,
         },
         eso: EsoParams {
             omega_o: 25.0,
@@ -163,10 +163,12 @@ fn position_channel(k1: f64, r1: f64) -> ChannelParams {
         tsm: TsmParams {
             alpha: 1.0,
             beta: 1.0,
+            // Paper Table 2 has p/q = 5/3: its sig(ė, 1/3) term drives a 10 Hz roll/pitch torque
+            // limit cycle through the cascade; 7/5 (sig(ė, 3/5)) does not.
             m: 5,
             n: 3,
-            p: 5,
-            q: 3,
+            p: 7,
+            q: 5,
             k1,
             k2: 1.0,
             delta: 0.05,
@@ -176,12 +178,12 @@ fn position_channel(k1: f64, r1: f64) -> ChannelParams {
     }
 }
 
-fn attitude_channel(k1: f64, omega_o: f64, b0: f64, r1: f64) -> ChannelParams {
+fn attitude_channel(k1: f64, omega_o: f64, b0: f64, r1: f64, h0: f64) -> ChannelParams {
     ChannelParams {
         td: TdParams {
             r1,
             r2: 10.0 * r1,
-            h0: 0.005,
+            h0,
         },
         eso: EsoParams { omega_o, b0 },
         tsm: TsmParams {
@@ -202,12 +204,18 @@ fn attitude_channel(k1: f64, omega_o: f64, b0: f64, r1: f64) -> ChannelParams {
 }
 
 impl Default for ControllerParams {
-    /// Paper Table 2 with valid attitude exponents, and these choices of ours:
-    /// - TDs (r2 = 10·r1, h0 = 5 ms, all start at the first measurement): x, y r1 = 8 m/s²,
-    ///   z r1 = 6 m/s², φ, θ r1 = 200 rad/s², ψ r1 = 4 rad/s². The fhan TD lags a target moving
-    ///   at speed c by about c²/(2·r1) (its braking distance): 1.6 cm for the helix's 0.5 m/s at
-    ///   r1 = 8. Larger r1 shortens the lag but asks for more than thrust and tilt can give at
-    ///   the start; 8 and 6 keep the start-up demand (8 m/s² across, 6 m/s² up) inside 40 N.
+    /// Paper Table 2 with valid exponents (attitude m/n = 5/3, p/q = 7/5; positions p/q = 7/5),
+    /// and these choices of ours (`tuning/paper-table2.json` restores the paper's position 5/3 and
+    /// our earlier TDs):
+    /// - TDs (r2 = 10·r1, all start at the first measurement): x, y, z r1 = 30 m/s², h0 = 2 ms;
+    ///   φ, θ r1 = 200 rad/s², h0 = 30 ms; ψ r1 = 4 rad/s², h0 = 5 ms. The fhan TD lags a target
+    ///   moving at speed c by ≈ 2·h0·c inside its linear zone and ≈ c²/(2·r1) outside it: 2 mm
+    ///   and 4 mm for the helix's 0.5 m/s. The attitude TDs are slower on purpose: each position
+    ///   TD crosses the edge of its linear zone (|x1 + h0·x2| = r1·h0², where fhan's slope
+    ///   changes) a few times per helix turn, which puts a kink in its acceleration output v4;
+    ///   that kink reaches φd, θd through the inversion, and an attitude TD with h0 = 5 ms (a
+    ///   200 rad/s double differentiator) turned each one into a ±25 N·m torque burst. With
+    ///   h0 = 30 ms the bursts are gone (chatter ≤ 0.02 N·m per step for all four laws).
     /// - δ = 0.05 on every channel.
     /// - ZOH ESOs, gravity feed-forward on.
     /// - Limits: thrust 2–40 N (a thrust-to-weight of 2), tilt 35° (on the command), torques
@@ -222,12 +230,12 @@ impl Default for ControllerParams {
         Self {
             kind: ControllerKind::Cgnftsmc,
             channels: [
-                position_channel(0.2, 8.0),
-                position_channel(0.4, 8.0),
-                position_channel(1.0, 6.0),
-                attitude_channel(40.0, 50.0, 0.8, 200.0),
-                attitude_channel(40.0, 50.0, 0.8, 200.0),
-                attitude_channel(15.0, 20.0, 0.4, 4.0),
+                position_channel(0.2, 30.0),
+                position_channel(0.4, 30.0),
+                position_channel(1.0, 30.0),
+                attitude_channel(40.0, 50.0, 0.8, 200.0, 0.03),
+                attitude_channel(40.0, 50.0, 0.8, 200.0, 0.03),
+                attitude_channel(15.0, 20.0, 0.4, 4.0, 0.005),
             ],
             mass: 2.0,
             g: 9.81,
