@@ -1,4 +1,5 @@
-"""Command line: ``python -m quadfmu run|paper|crosscheck`` (one run, Table 3, fmpy vs quadsim).
+"""Command line: ``python -m quadfmu run|paper|crosscheck|tune`` (one run, Table 3, fmpy vs
+quadsim, SPEC §9 tuning on Dask).
 
 Errors the user can cause (unknown variable, refused value, missing FMU) end with a one-line
 message on stderr and exit status 2, never a traceback.
@@ -14,10 +15,12 @@ from dataclasses import replace
 from pathlib import Path
 from typing import Any, Sequence
 
-from .errors import QuadFmuError
+from .errors import FmuError, QuadFmuError
+from .fmu import controller_variables
+from .gains import Gains, gains_path, load_gains
 from .metrics import compute_metrics
-from .names import CONTROLLER_LABELS, CONTROLLERS, PAPER_ISE
-from .paths import default_fmu_dir, repo_root
+from .names import CONTROLLER_LABELS, CONTROLLERS, LOOP_FMU, PAPER_ISE
+from .paths import default_fmu_dir, fmu_paths, repo_root
 from .results import RunResult, dumps, write_csv, write_json
 from .scenarios import SCENARIOS
 from .simulation import ParamChange, RunConfig, run, versions
@@ -84,6 +87,9 @@ def _common(parser: argparse.ArgumentParser) -> None:
                         help="hold every velocity input of the controller at 0 (sensorless test)")
     parser.add_argument("--fmu-logging", action="store_true",
                         help="instantiate the FMUs with loggingOn = true")
+    parser.add_argument("--gains", type=gains_path, action="append", default=[], metavar="FILE",
+                        help="apply a gains file (tuning/<controller>.json, or its name: cgnftsmc, "
+                             "paper-table2, ...) to the controller it names (repeatable)")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -91,8 +97,9 @@ def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="quadfmu", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True)
     run_p = sub.add_parser("run", help="one closed-loop run")
-    run_p.add_argument("--controller", type=controller_id, default=1,
-                       help="cgnftsmc|nftsmc|pdeso|pid or 1-4 (default cgnftsmc)")
+    run_p.add_argument("--controller", type=controller_id, default=None,
+                       help="cgnftsmc|nftsmc|pdeso|pid or 1-4 (default: the gains file's, "
+                            "else cgnftsmc)")
     run_p.add_argument("--scenario", choices=sorted(SCENARIOS), default="paper")
     run_p.add_argument("--change", type=change, action="append", default=[], metavar="T:NAME=VALUE",
                        help="change a variable mid-run at time T (repeatable)")
@@ -106,16 +113,86 @@ def build_parser() -> argparse.ArgumentParser:
     paper_p = sub.add_parser("paper", help="all four controllers on the paper scenario vs Table 3")
     paper_p.add_argument("--jobs", type=int, default=1, help="parallel runs (processes)")
     _common(paper_p)
+    tune_p = sub.add_parser("tune", help="SPEC §9 tuning of one controller (CMA-ES on Dask)")
+    tune_p.add_argument("--controller", type=controller_id, required=True,
+                        help="cgnftsmc|nftsmc|pdeso|pid or 1-4")
+    tune_p.add_argument("--budget", type=_positive_int, required=True,
+                        help="closed-loop evaluations")
+    tune_p.add_argument("--seed", type=int, required=True, help="optimiser seed")
+    tune_p.add_argument("--workers", type=_non_negative_int, default=None,
+                        help="Dask LocalCluster workers (default: one per core; 0: serial, "
+                             "in this process)")
+    tune_p.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                        help="join this Dask scheduler (tcp://host:8786) instead of a "
+                             "LocalCluster")
+    tune_p.add_argument("--resume", action="store_true",
+                        help="continue the evaluation log of an interrupted run")
+    tune_p.add_argument("--stop", type=float, default=None,
+                        help="horizon [s] (default: the scenario's, 40; shorter only for tests)")
+    tune_p.add_argument("--loop-fmu", type=Path, default=None,
+                        help="the closed-loop FMU (default target/fmu/QuadrotorLoop.fmu)")
+    tune_p.add_argument("--log", type=Path, default=None,
+                        help="evaluation log (default results/tune/<controller>.jsonl)")
+    tune_p.add_argument("--out", type=Path, default=None,
+                        help="where <controller>.json and .ssv go (default tuning/)")
     return parser
 
 
+def _positive_int(text: str) -> int:
+    value = int(text)
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"expected a positive integer, got {text!r}")
+    return value
+
+
+def _non_negative_int(text: str) -> int:
+    value = int(text)
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"expected a non-negative integer, got {text!r}")
+    return value
+
+
+def _fmu_dir(args: argparse.Namespace) -> Path:
+    return args.fmu_dir if args.fmu_dir is not None else default_fmu_dir()
+
+
+def _load_gains(args: argparse.Namespace) -> list[Gains]:
+    """The ``--gains`` files, checked against the controller FMU's variables."""
+    if not args.gains:
+        return []
+    variables = controller_variables(fmu_paths(_fmu_dir(args))[0])
+    return [load_gains(p, variables) for p in args.gains]
+
+
+def _gains_for(gains: Sequence[Gains], controller: int) -> tuple[tuple[str, Any], ...]:
+    """The assignments of the gains files that apply to ``controller`` (at most one per law)."""
+    chosen = [g for g in gains if g.controller in (None, controller)]
+    specific = [g for g in chosen if g.controller == controller]
+    if len(specific) > 1:
+        raise QuadFmuError(f"two gains files for {CONTROLLER_LABELS[controller]}: "
+                           f"{specific[0].path} and {specific[1].path}")
+    return tuple(a for g in chosen for a in g.assignments())
+
+
+def _with_gains_context(gains: Sequence[Gains], fn, *args):
+    """Call ``fn(*args)``; an FMU's refusal names the gains files that were applied."""
+    try:
+        return fn(*args)
+    except FmuError as err:
+        if not gains:
+            raise
+        files = ", ".join(str(g.path) for g in gains)
+        raise QuadFmuError(f"with gains from {files}: {err}") from None
+
+
 def _config(args: argparse.Namespace, controller: int, scenario: str,
-            changes: Sequence[ParamChange] = ()) -> RunConfig:
-    """RunConfig from parsed options."""
+            changes: Sequence[ParamChange] = (), gains: Sequence[Gains] = ()) -> RunConfig:
+    """RunConfig from parsed options (gains first, so --param overrides them)."""
     return RunConfig(
-        fmu_dir=args.fmu_dir if args.fmu_dir is not None else default_fmu_dir(),
+        fmu_dir=_fmu_dir(args),
         controller=controller, scenario=scenario, step=args.step, stop=args.stop,
-        params=tuple(args.param), changes=tuple(changes), zero_velocity=args.zero_velocity,
+        params=_gains_for(gains, controller) + tuple(args.param), changes=tuple(changes),
+        zero_velocity=args.zero_velocity,
         logging_on=args.fmu_logging, progress=not args.json and sys.stderr.isatty(),
     )
 
@@ -147,11 +224,19 @@ def _write_run(result: RunResult, doc: dict[str, Any], out: Path, stem: str, plo
 
 def cmd_run(args: argparse.Namespace) -> int:
     """``run``: one closed-loop simulation."""
-    config = _config(args, args.controller, args.scenario, args.change)
-    result = run(config)
+    gains = _load_gains(args)
+    controller = args.controller
+    if controller is None:
+        named = [g.controller for g in gains if g.controller is not None]
+        controller = named[0] if len(named) == 1 else 1
+    if gains and all(g.controller not in (None, controller) for g in gains):
+        raise QuadFmuError(f"{gains[0].path} holds gains for another controller than "
+                           f"{CONTROLLER_LABELS[controller]}")
+    config = _config(args, controller, args.scenario, args.change, gains)
+    result = _with_gains_context(gains, run, config)
     doc = document(result)
     out = args.out if args.out is not None else repo_root() / "results" / "run"
-    stem = f"{args.scenario}_{controller_key(args.controller)}"
+    stem = f"{args.scenario}_{controller_key(controller)}"
     doc["files"] = _write_run(result, doc, out, stem, not args.no_plots, not args.no_csv)
     if args.json:
         print(dumps(doc))
@@ -185,7 +270,8 @@ def _paper_job(config: RunConfig, out: str, plots: bool, csv: bool) -> tuple[int
 def cmd_paper(args: argparse.Namespace) -> int:
     """``paper``: all four controllers on the paper scenario, ISE table beside Table 3."""
     out = args.out if args.out is not None else repo_root() / "results" / "paper"
-    configs = [_config(args, c, "paper") for c in (1, 2, 3, 4)]
+    gains = _load_gains(args)
+    configs = [_config(args, c, "paper", gains=gains) for c in (1, 2, 3, 4)]
     if args.jobs > 1:  # progress bars of parallel workers would overwrite each other
         configs = [replace(c, progress=False) for c in configs]
     plots, csv = not args.no_plots, not args.no_csv
@@ -194,7 +280,8 @@ def cmd_paper(args: argparse.Namespace) -> int:
             futures = [pool.submit(_paper_job, c, str(out), plots, csv) for c in configs]
             outcomes = [f.result() for f in futures]
     else:
-        outcomes = [_paper_job(c, str(out), plots, csv) for c in configs]
+        outcomes = [_with_gains_context(gains, _paper_job, c, str(out), plots, csv)
+                    for c in configs]
     docs = {c: doc for c, doc, _ in outcomes}
     summary = _paper_summary(docs)
     if plots:
@@ -269,7 +356,51 @@ def cmd_crosscheck(args: argparse.Namespace) -> int:
     return 0 if cmp.max_abs_overall <= 1e-9 else 1
 
 
-COMMANDS = {"run": cmd_run, "paper": cmd_paper, "crosscheck": cmd_crosscheck}
+def cmd_tune(args: argparse.Namespace) -> int:
+    """``tune``: SPEC §9 tuning of one controller; writes tuning/<controller>.json and .ssv."""
+    from .sweep import EvaluatorSpec, make_runner
+    from .tune import EvaluationLog, cpu_count, header, search_space, summary, tune, write_ssv
+
+    key = controller_key(args.controller)
+    root = repo_root()
+    loop_fmu = args.loop_fmu or _fmu_dir(args) / f"{LOOP_FMU}.fmu"
+    starts = {n: v.start for n, v in controller_variables(fmu_paths(_fmu_dir(args))[0]).items()}
+    space = search_space(key, starts)
+    stop = args.stop if args.stop is not None else SCENARIOS["paper"].stop
+    log_path = args.log or root / "results" / "tune" / f"{key}.jsonl"
+    workers = cpu_count() if args.workers is None else args.workers
+    spec = EvaluatorSpec.from_path(loop_fmu, scenario=1, stop=stop)
+    log = EvaluationLog(log_path, header(space, args.seed, stop, "paper"), args.resume)
+    runner = make_runner(spec, workers, args.scheduler)
+    try:
+        result = tune(space, runner, args.budget, args.seed, log,
+                      progress=not args.json and sys.stderr.isatty())
+    except KeyboardInterrupt:
+        print(f"quadfmu: interrupted; {len(log.records)} evaluations are in {log_path}; "
+              "continue with --resume", file=sys.stderr)
+        return 130
+    finally:
+        log.close()
+        runner.close()
+    doc = summary(result, args.budget, args.seed, stop, runner.description)
+    out = args.out if args.out is not None else root / "tuning"
+    out.mkdir(parents=True, exist_ok=True)
+    json_path = write_json(doc, out / f"{key}.json")
+    write_ssv(out / f"{key}.ssv", doc["parameters"], f"{key} tuned (seed {args.seed}, "
+              f"{args.budget} evaluations)")
+    if args.json:
+        print(dumps(doc))
+    else:
+        print(f"{CONTROLLER_LABELS[args.controller]}: J = {doc['objective']:.6g} "
+              f"(ISE {doc['ise']['x']:.4g} / {doc['ise']['y']:.4g} / {doc['ise']['z']:.4g}), "
+              f"chatter {doc['chatter']:.4g} N·m/step, best of {args.budget} "
+              f"(trial {doc['best_trial']}); {result.evaluated} evaluated, "
+              f"{result.replayed} from the log")
+        print(f"wrote {json_path} and {out / (key + '.ssv')}")
+    return 0
+
+
+COMMANDS = {"run": cmd_run, "paper": cmd_paper, "crosscheck": cmd_crosscheck, "tune": cmd_tune}
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -85,6 +85,14 @@ class LogCollector:
         self.messages.clear()
 
 
+def controller_variables(path: Path) -> Mapping[str, Variable]:
+    """The variable table of an FMU file (read from its modelDescription.xml)."""
+    path = Path(path)
+    if not path.is_file():
+        raise FileNotFoundError(f"FMU not found: {path}")
+    return variable_table(fmpy.read_model_description(str(path)))
+
+
 def _decode(value: bytes | str | None) -> str:
     """Decode a C string from the FMU."""
     if value is None:

@@ -65,3 +65,5 @@ PAPER_ISE: Mapping[int, tuple[float, float, float]] = MappingProxyType({
 
 CONTROLLER_FMU = "QuadrotorController"
 PLANT_FMU = "QuadrotorPlant"
+#: The closed loop (scenario → controller ↔ plant) as one container FMU.
+LOOP_FMU = "QuadrotorLoop"

@@ -1,0 +1,68 @@
+"""Gains files: ``tuning/<controller>.json`` (``{"controller", "parameters": {FMU variable name:
+value}, ...}``) applied to the controller FMU with ``--gains FILE``.
+
+A file whose ``controller`` is null (``tuning/paper-table2.json``) applies to any controller. Names
+are the controller FMU's variable names; an unknown name is an error naming it and the file.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Mapping
+
+from .errors import ParameterError
+from .fmu import Variable
+from .names import CONTROLLERS
+from .paths import repo_root
+
+
+@dataclass(frozen=True)
+class Gains:
+    """A loaded gains file."""
+
+    path: Path
+    controller: int | None
+    parameters: tuple[tuple[str, Any], ...]
+
+    def assignments(self) -> tuple[tuple[str, Any], ...]:
+        """``controller.NAME`` pairs for :class:`quadfmu.simulation.RunConfig.params` (the
+        ``controller`` selector itself left out: the run chooses it)."""
+        return tuple((f"controller.{k}", v) for k, v in self.parameters if k != "controller")
+
+
+def gains_path(text: str) -> Path:
+    """A path, or the name of a committed set (``cgnftsmc`` → ``tuning/cgnftsmc.json``)."""
+    path = Path(text)
+    if path.suffix == ".json" or path.exists():
+        return path
+    return repo_root() / "tuning" / f"{text}.json"
+
+
+def load_gains(path: Path, variables: Mapping[str, Variable] | None = None) -> Gains:
+    """Read and check a gains file (names against the controller FMU's ``variables`` if given)."""
+    path = Path(path)
+    try:
+        doc = json.loads(path.read_text())
+    except OSError as err:
+        raise ParameterError(f"{path}: cannot read gains file: {err.strerror}") from None
+    except json.JSONDecodeError as err:
+        raise ParameterError(f"{path}: not a JSON gains file: {err}") from None
+    params = doc.get("parameters") if isinstance(doc, dict) else None
+    if not isinstance(params, dict):
+        raise ParameterError(f"{path}: a gains file needs a \"parameters\" object")
+    controller = doc.get("controller")
+    if controller is not None:
+        if controller not in CONTROLLERS:
+            raise ParameterError(f"{path}: unknown controller {controller!r}; "
+                                 f"use {', '.join(CONTROLLERS)} or null")
+        controller = CONTROLLERS[controller]
+    if variables is not None:
+        for name in params:
+            var = variables.get(name)
+            if var is None:
+                raise ParameterError(f"{path}: unknown controller variable {name!r}")
+            if var.causality != "parameter":
+                raise ParameterError(f"{path}: {name!r} is an {var.causality}, not a parameter")
+    return Gains(path, controller, tuple(params.items()))
