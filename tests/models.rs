@@ -200,3 +200,31 @@ fn parameters_set_in_one_call_are_validated_together() {
     };
     assert_eq!(c.real(vr::<Controller>("x.k1")), 0.2);
 }
+
+/// SPEC §6 with a zero-order hold: outputs read right after `fmi2DoStep` (no input set since)
+/// are the command of the step just taken; setting the inputs again takes the next sample.
+#[test]
+fn controller_outputs_hold_the_command_of_the_step_until_inputs_are_set() {
+    let mut c = Fmu::initialized::<Controller>();
+    let (x_ref, z_ref, thrust, tau_y) = (
+        vr::<Controller>("x_ref"),
+        vr::<Controller>("z_ref"),
+        vr::<Controller>("thrust"),
+        vr::<Controller>("tau_y"),
+    );
+    assert_eq!(c.set_real(x_ref, 1.0), OK);
+    assert_eq!(c.set_real(z_ref, 2.0), OK);
+    for _ in 0..50 {
+        let held = [c.real(thrust), c.real(tau_y)];
+        assert_eq!(c.step(H), OK);
+        // After the step: still the command computed before it, bit for bit.
+        assert_eq!([c.real(thrust), c.real(tau_y)], held);
+        // The same inputs set again: a new sample from the advanced TD/ESO state.
+        assert_eq!(c.set_real(x_ref, 1.0), OK);
+        assert_eq!(c.set_real(z_ref, 2.0), OK);
+    }
+    let sampled = [c.real(thrust), c.real(tau_y)];
+    assert_eq!(c.step(H), OK);
+    assert_eq!(c.set_real(x_ref, 1.0), OK);
+    assert_ne!([c.real(thrust), c.real(tau_y)], sampled);
+}

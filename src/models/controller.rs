@@ -3,7 +3,8 @@
 //!
 //! Sampled data with direct feedthrough: after the inputs at `t` are set, the outputs are the
 //! command for `[t, t+h)` computed from them ([`quadcore::Controller::output`]); `fmi2DoStep`
-//! then advances the TD/ESO states ([`quadcore::Controller::advance`]).
+//! then advances the TD/ESO states ([`quadcore::Controller::advance`]). Outputs read after the
+//! step, before new inputs are set, hold that command (zero-order hold).
 
 use std::sync::OnceLock;
 
@@ -27,7 +28,8 @@ pub struct Controller {
     reference: Reference,
     meas: Measurement,
     out: Output,
-    /// `out` is computed from the current inputs, parameters and state.
+    /// `out` is what the outputs read: computed from the current inputs and parameters, and
+    /// either from the current state or, right after a step, the held command of that step.
     fresh: bool,
 }
 
@@ -228,7 +230,9 @@ impl Model for Controller {
     }
 
     fn update_outputs(&mut self) -> Result<(), ModelError> {
-        self.refresh();
+        if !self.fresh {
+            self.refresh();
+        }
         Ok(())
     }
 
@@ -238,7 +242,11 @@ impl Model for Controller {
             self.refresh();
         }
         self.core.advance(&self.reference, &self.meas, &self.out, h);
-        self.fresh = false;
+        // Zero-order hold: until an input or a parameter is set, the outputs keep the command
+        // of the step just taken. A master that reads outputs right after each step (a Jacobi
+        // master, fmucontainer's sequential mode) so gets the command computed from the inputs
+        // it last set; one that sets the new inputs first gets the new sample (SPEC §6).
+        self.fresh = true;
         Ok(())
     }
 }
