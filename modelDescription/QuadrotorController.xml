@@ -284,10 +284,10 @@
       <Integer start="3"/>
     </ScalarVariable>
     <ScalarVariable name="x.p" valueReference="73" description="NFTSMC exponent numerator p (positive odd), 1 &lt; p/q &lt; 2" causality="parameter" variability="tunable" initial="exact">
-      <Integer start="5"/>
+      <Integer start="7"/>
     </ScalarVariable>
     <ScalarVariable name="x.q" valueReference="74" description="NFTSMC exponent denominator q (positive odd)" causality="parameter" variability="tunable" initial="exact">
-      <Integer start="3"/>
+      <Integer start="5"/>
     </ScalarVariable>
     <ScalarVariable name="x.k1" valueReference="75" description="NFTSMC linear reaching gain k1 &gt; 0" causality="parameter" variability="tunable" initial="exact">
       <Real start="0.2"/>
@@ -305,13 +305,13 @@
       <Real start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="x.td.r1" valueReference="80" description="TD speed factor r1 &gt; 0 (bound on the smoothed reference&apos;s acceleration)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m/s2" start="8"/>
+      <Real unit="m/s2" start="30"/>
     </ScalarVariable>
     <ScalarVariable name="x.td.r2" valueReference="81" description="second TD speed factor r2 &gt; 0 (bound on its jerk)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m/s3" start="80"/>
+      <Real unit="m/s3" start="300"/>
     </ScalarVariable>
     <ScalarVariable name="x.td.h0" valueReference="82" description="TD filter factor h0 &gt; 0 (max(h0, h) is used)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="s" start="0.005"/>
+      <Real unit="s" start="0.002"/>
     </ScalarVariable>
     <ScalarVariable name="x.omega_c" valueReference="83" description="PD+ESO controller bandwidth omega_c &gt; 0 (kp = omega_c^2, kd = 2 omega_c)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s" start="4"/>
@@ -341,10 +341,10 @@
       <Integer start="3"/>
     </ScalarVariable>
     <ScalarVariable name="y.p" valueReference="92" description="NFTSMC exponent numerator p (positive odd), 1 &lt; p/q &lt; 2" causality="parameter" variability="tunable" initial="exact">
-      <Integer start="5"/>
+      <Integer start="7"/>
     </ScalarVariable>
     <ScalarVariable name="y.q" valueReference="93" description="NFTSMC exponent denominator q (positive odd)" causality="parameter" variability="tunable" initial="exact">
-      <Integer start="3"/>
+      <Integer start="5"/>
     </ScalarVariable>
     <ScalarVariable name="y.k1" valueReference="94" description="NFTSMC linear reaching gain k1 &gt; 0" causality="parameter" variability="tunable" initial="exact">
       <Real start="0.4"/>
@@ -362,13 +362,13 @@
       <Real start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="y.td.r1" valueReference="99" description="TD speed factor r1 &gt; 0 (bound on the smoothed reference&apos;s acceleration)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m/s2" start="8"/>
+      <Real unit="m/s2" start="30"/>
     </ScalarVariable>
     <ScalarVariable name="y.td.r2" valueReference="100" description="second TD speed factor r2 &gt; 0 (bound on its jerk)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m/s3" start="80"/>
+      <Real unit="m/s3" start="300"/>
     </ScalarVariable>
     <ScalarVariable name="y.td.h0" valueReference="101" description="TD filter factor h0 &gt; 0 (max(h0, h) is used)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="s" start="0.005"/>
+      <Real unit="s" start="0.002"/>
     </ScalarVariable>
     <ScalarVariable name="y.omega_c" valueReference="102" description="PD+ESO controller bandwidth omega_c &gt; 0 (kp = omega_c^2, kd = 2 omega_c)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s" start="4"/>
@@ -398,10 +398,10 @@
       <Integer start="3"/>
     </ScalarVariable>
     <ScalarVariable name="z.p" valueReference="111" description="NFTSMC exponent numerator p (positive odd), 1 &lt; p/q &lt; 2" causality="parameter" variability="tunable" initial="exact">
-      <Integer start="5"/>
+      <Integer start="7"/>
     </ScalarVariable>
     <ScalarVariable name="z.q" valueReference="112" description="NFTSMC exponent denominator q (positive odd)" causality="parameter" variability="tunable" initial="exact">
-      <Integer start="3"/>
+      <Integer start="5"/>
     </ScalarVariable>
     <ScalarVariable name="z.k1" valueReference="113" description="NFTSMC linear reaching gain k1 &gt; 0" causality="parameter" variability="tunable" initial="exact">
       <Real start="1"/>
@@ -419,13 +419,13 @@
       <Real start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="z.td.r1" valueReference="118" description="TD speed factor r1 &gt; 0 (bound on the smoothed reference&apos;s acceleration)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m/s2" start="6"/>
+      <Real unit="m/s2" start="30"/>
     </ScalarVariable>
     <ScalarVariable name="z.td.r2" valueReference="119" description="second TD speed factor r2 &gt; 0 (bound on its jerk)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m/s3" start="60"/>
+      <Real unit="m/s3" start="300"/>
     </ScalarVariable>
     <ScalarVariable name="z.td.h0" valueReference="120" description="TD filter factor h0 &gt; 0 (max(h0, h) is used)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="s" start="0.005"/>
+      <Real unit="s" start="0.002"/>
     </ScalarVariable>
     <ScalarVariable name="z.omega_c" valueReference="121" description="PD+ESO controller bandwidth omega_c &gt; 0 (kp = omega_c^2, kd = 2 omega_c)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s" start="4"/>
@@ -482,7 +482,7 @@
       <Real unit="rad/s3" start="2000"/>
     </ScalarVariable>
     <ScalarVariable name="phi.td.h0" valueReference="139" description="TD filter factor h0 &gt; 0 (max(h0, h) is used)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="s" start="0.005"/>
+      <Real unit="s" start="0.03"/>
     </ScalarVariable>
     <ScalarVariable name="phi.omega_c" valueReference="140" description="PD+ESO controller bandwidth omega_c &gt; 0 (kp = omega_c^2, kd = 2 omega_c)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s" start="20"/>
@@ -539,7 +539,7 @@
       <Real unit="rad/s3" start="2000"/>
     </ScalarVariable>
     <ScalarVariable name="theta.td.h0" valueReference="158" description="TD filter factor h0 &gt; 0 (max(h0, h) is used)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="s" start="0.005"/>
+      <Real unit="s" start="0.03"/>
     </ScalarVariable>
     <ScalarVariable name="theta.omega_c" valueReference="159" description="PD+ESO controller bandwidth omega_c &gt; 0 (kp = omega_c^2, kd = 2 omega_c)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s" start="20"/>
