@@ -7,7 +7,7 @@
 VENV    := .venv
 PY      := $(VENV)/bin/python
 EMBEDDED_TARGET := thumbv7em-none-eabihf
-FMUS    := target/fmu/QuadrotorController.fmu target/fmu/QuadrotorPlant.fmu
+FMUS    := target/fmu/QuadrotorController.fmu target/fmu/QuadrotorPlant.fmu target/fmu/QuadrotorScenario.fmu
 
 .PHONY: paper test setup toolchain venv fmu embedded lint rust-test python-test xml clean
 

@@ -182,6 +182,7 @@ impl Component {
             );
         }
         self.ctx.time = start;
+        self.slave.setup_experiment(start);
         Status::Ok
     }
 

@@ -61,6 +61,7 @@ struct Snapshot<M> {
 /// The model-specific half of an instance, as called by the C entry points.
 pub(crate) trait Slave {
     fn reset(&mut self);
+    fn setup_experiment(&mut self, start: f64);
     fn exit_initialization_mode(&mut self, ctx: &mut Ctx) -> Status;
     fn get_real(&mut self, ctx: &mut Ctx, vr: &[u32], out: &mut [f64]) -> Status;
     fn get_integer(&mut self, ctx: &mut Ctx, vr: &[u32], out: &mut [fmi2Integer]) -> Status;
@@ -398,6 +399,10 @@ impl<M: Model> ModelSlave<M> {
 impl<M: Model> Slave for ModelSlave<M> {
     fn reset(&mut self) {
         self.model = M::default();
+    }
+
+    fn setup_experiment(&mut self, start: f64) {
+        self.model.setup_experiment(start);
     }
 
     fn exit_initialization_mode(&mut self, ctx: &mut Ctx) -> Status {

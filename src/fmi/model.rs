@@ -111,4 +111,8 @@ pub trait Model: Default + Clone + Serialize + DeserializeOwned + 'static {
 
     /// Advance the model from `t` to `t + h`.
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), ModelError>;
+
+    /// `fmi2SetupExperiment`'s `startTime` (the first communication point), for models whose
+    /// outputs are functions of time. `fmi2Reset` starts again from `M::default()` at t = 0.
+    fn setup_experiment(&mut self, _start_time: f64) {}
 }

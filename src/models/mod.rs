@@ -1,13 +1,16 @@
-//! The two shipped models. Each wraps the `quadcore` types (which know nothing of FMI) and
-//! declares its FMI variables once, in a table built by [`table::Table`].
+//! The shipped models: controller, plant and scenario source. Each wraps the `quadcore` types
+//! (which know nothing of FMI) and declares its FMI variables once, in a table built by
+//! [`table::Table`].
 
 #[macro_use]
 pub mod table;
 pub mod controller;
 pub mod plant;
+pub mod scenario;
 
 pub use controller::Controller;
 pub use plant::Plant;
+pub use scenario::Scenario;
 
 use crate::fmi::model::ModelError;
 use quadcore::ParamError;

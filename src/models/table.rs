@@ -104,6 +104,26 @@ impl<M: 'static> Table<M> {
         )
     }
 
+    /// A calculated parameter (`fixed` or `tunable`): read only, computed from the parameters.
+    pub fn calculated_parameter(
+        &mut self,
+        name: &'static str,
+        variability: Variability,
+        unit: Option<&'static str>,
+        description: &'static str,
+        get: fn(&M) -> f64,
+    ) -> u32 {
+        self.push(
+            name,
+            Causality::CalculatedParameter,
+            variability,
+            unit,
+            description,
+            Dependencies::NoInputs,
+            Access::Real { get, set: None },
+        )
+    }
+
     pub fn finish(self) -> Vec<Variable<M>> {
         self.vars
     }

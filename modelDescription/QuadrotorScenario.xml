@@ -1,0 +1,196 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="QuadrotorScenario" guid="{b5d2e8f1-7c4a-4e39-a6b0-2f1d9c3e8a57}" description="Quadrotor scenario source (reference and disturbance profiles: paper, hover, step, figure-eight, gusts) with online tracking and control metrics (ISE, chatter, peak tilt, RMS)" author="Quadrotor FMU developers" version="0.1.0" copyright="Copyright (c) Quadrotor FMU developers" license="MIT OR Apache-2.0" generationTool="quadrotor-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="QuadrotorScenario" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="m2.s">
+      <BaseUnit m="2" s="1"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Informational messages"/>
+    <Category name="logStatusWarning" description="Function calls returning fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Function calls returning fmi2Discard"/>
+    <Category name="logStatusError" description="Function calls returning fmi2Error"/>
+    <Category name="logStatusFatal" description="Function calls returning fmi2Fatal"/>
+    <Category name="logAll" description="All of the above"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="40" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="x" valueReference="0" description="plant position x" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y" valueReference="1" description="plant position y" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="z" valueReference="2" description="plant position z (up)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi" valueReference="3" description="plant roll" causality="input" variability="continuous">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta" valueReference="4" description="plant pitch" causality="input" variability="continuous">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi" valueReference="5" description="plant yaw" causality="input" variability="continuous">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="thrust" valueReference="6" description="controller thrust command (for peak_thrust)" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_x" valueReference="7" description="controller roll torque (for chatter)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_y" valueReference="8" description="controller pitch torque (for chatter)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_z" valueReference="9" description="controller yaw torque (for chatter)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_ref" valueReference="10" description="reference x at the communication point" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_ref" valueReference="11" description="reference y at the communication point" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="z_ref" valueReference="12" description="reference z (up) at the communication point" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi_ref" valueReference="13" description="reference yaw at the communication point" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="d_x" valueReference="14" description="disturbance acceleration d1 on x (disturbance_gain times the profile; 0 if disturbance is false)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="d_y" valueReference="15" description="disturbance acceleration d2 on y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="d_z" valueReference="16" description="disturbance acceleration d3 on z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="d_phi" valueReference="17" description="disturbance acceleration d4 on roll" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="d_theta" valueReference="18" description="disturbance acceleration d5 on pitch" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="d_psi" valueReference="19" description="disturbance acceleration d6 on yaw" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="ise.x" valueReference="20" description="sum over the steps of e_x^2 h, e = reference(t_k) - x (rectangle rule)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m2.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="ise.y" valueReference="21" description="sum over the steps of e_y^2 h" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m2.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="ise.z" valueReference="22" description="sum over the steps of e_z^2 h" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m2.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="chatter" valueReference="23" description="mean over the steps k &gt;= 1 with t_k &gt;= chatter_start of |dtau_x| + |dtau_y| + |dtau_z| between consecutive steps (0 before any)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="peak_tilt" valueReference="24" description="max over the steps of acos(cos(phi) cos(theta))" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_error" valueReference="25" description="max over the steps and x, y, z of |e|" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="rms.x" valueReference="26" description="sqrt(mean e_x^2) over the steps with t_k &gt;= rms_start (0 before any)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="rms.y" valueReference="27" description="sqrt(mean e_y^2) over the steps with t_k &gt;= rms_start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="rms.z" valueReference="28" description="sqrt(mean e_z^2) over the steps with t_k &gt;= rms_start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="peak_thrust" valueReference="29" description="max over the steps of the thrust input (0 before any)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="scenario" valueReference="30" description="1 paper (helix + paper disturbances), 2 hover at (0, 0, 1), 3 step (0, 0, 0) -&gt; (1, 1, 1) at t = 1 s, 4 figure-eight x = sin(0.5t), y = 0.5 sin(t), z = 1, 5 gusts (hover + eight 1-cosine gusts)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="disturbance" valueReference="31" description="output the scenario&apos;s disturbance profile (false: zeros)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="disturbance_gain" valueReference="32" description="multiplies the disturbance profile" causality="parameter" variability="tunable" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="chatter_start" valueReference="33" description="start of the chatter window" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="rms_start" valueReference="34" description="start of the RMS window" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="10"/>
+    </ScalarVariable>
+    <ScalarVariable name="stop_time" valueReference="35" description="the scenario&apos;s default stop time (paper and figure8 40 s, hover and step 10 s, gusts 20 s); the metrics cover the steps actually done" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="11" dependencies=""/>
+      <Unknown index="12" dependencies=""/>
+      <Unknown index="13" dependencies=""/>
+      <Unknown index="14" dependencies=""/>
+      <Unknown index="15" dependencies=""/>
+      <Unknown index="16" dependencies=""/>
+      <Unknown index="17" dependencies=""/>
+      <Unknown index="18" dependencies=""/>
+      <Unknown index="19" dependencies=""/>
+      <Unknown index="20" dependencies=""/>
+      <Unknown index="21" dependencies=""/>
+      <Unknown index="22" dependencies=""/>
+      <Unknown index="23" dependencies=""/>
+      <Unknown index="24" dependencies=""/>
+      <Unknown index="25" dependencies=""/>
+      <Unknown index="26" dependencies=""/>
+      <Unknown index="27" dependencies=""/>
+      <Unknown index="28" dependencies=""/>
+      <Unknown index="29" dependencies=""/>
+      <Unknown index="30" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="11"/>
+      <Unknown index="12"/>
+      <Unknown index="13"/>
+      <Unknown index="14"/>
+      <Unknown index="15"/>
+      <Unknown index="16"/>
+      <Unknown index="17"/>
+      <Unknown index="18"/>
+      <Unknown index="19"/>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="36"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
