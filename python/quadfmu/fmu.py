@@ -114,10 +114,20 @@ class _LogRouter:
             weakref.WeakValueDictionary()
         )
         self._counter = itertools.count(1)
+        self._logger = fmi2CallbackLoggerTYPE(self)
         self.callbacks = fmi2CallbackFunctions()
-        self.callbacks.logger = fmi2CallbackLoggerTYPE(self)
         self.callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(fmpy.calloc)
         self.callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(fmpy.free)
+        self.install()
+
+    def install(self) -> None:
+        """Point fmpy's process-wide proxy slot at this router (again).
+
+        Called before every fmi2Instantiate: another fmpy user in the process (e.g.
+        ``fmpy.simulate_fmu(..., logger=...)``) points the slot at its own callbacks, which are
+        freed when it returns; an FMU logging after that would call a dangling pointer.
+        """
+        self.callbacks.logger = self._logger  # the proxy replaces it with its C formatter
         try:
             from fmpy.logging import addLoggerProxy
 
@@ -227,7 +237,9 @@ class FmuInstance:
     def _instantiate(self, slave: FMU2Slave) -> None:
         """fmi2Instantiate with the collecting logger (NULL instance -> FmuError)."""
         try:
-            slave.instantiate(callbacks=_router().callbacks, loggingOn=True)
+            router = _router()
+            router.install()
+            slave.instantiate(callbacks=router.callbacks, loggingOn=True)
         except FMICallException as exc:
             raise self.error("fmi2Instantiate", exc) from None
         except Exception:  # fmpy raises a plain Exception when the instance is NULL

@@ -8,6 +8,10 @@ Conventions (stated once, used everywhere):
 * ``RMS`` of e over the samples with ``t_k >= 10 s`` (the transient excluded); when stop <= 10 s,
   over the second half, ``t_k >= stop/2``.
 * Peak tilt = ``max acos(cos phi cos theta)`` (angle between body z and inertial z).
+* Chatter (SPEC §9) = mean over the samples ``k >= 1`` with ``t_k >= 3 s`` of
+  ``|tau_x,k - tau_x,k-1| + |tau_y,k - tau_y,k-1| + |tau_z,k - tau_z,k-1|`` [N m per step]; 0 when
+  no sample is in the window. The scenario FMU (``QuadrotorScenario``) accumulates the same
+  ISE, chatter, peak tilt, max error and RMS online, as FMU outputs.
 * Control effort: ``thrust = sum_k (f_k - m g)² h`` [N² s] and
   ``torque = sum_k (tau_x² + tau_y² + tau_z²) h`` [N² m² s], reported separately (and their sum).
 """
@@ -22,6 +26,9 @@ from .names import CHANNELS, COMMAND, ESO_DIST, TRUE_LUMPED
 from .results import RunResult
 
 AXES: tuple[str, ...] = ("x", "y", "z")
+
+#: Start of the chatter window (SPEC §9), s.
+CHATTER_START = 3.0
 
 #: Default ESO comparison window: from 2 s on, excluding ESO_JUMP_WINDOW after each jump time.
 ESO_START = 2.0
@@ -86,6 +93,22 @@ def tilt(phi: np.ndarray, theta: np.ndarray) -> np.ndarray:
     return np.arccos(np.clip(np.cos(phi) * np.cos(theta), -1.0, 1.0))
 
 
+def chatter(torque: np.ndarray, t: np.ndarray, start: float = CHATTER_START) -> float:
+    """Mean over t_k in [start, stop), k >= 1, of sum_i |tau_i,k - tau_i,k-1| (0 without samples).
+
+    ``torque`` is the (N, 3) log of tau_x, tau_y, tau_z held over each step, ``t`` the N
+    communication points; the difference at k uses the sample before it even when that one is
+    before ``start``.
+    """
+    torque = np.asarray(torque, dtype=float)
+    t = np.asarray(t, dtype=float)
+    if len(t) < 2:
+        return 0.0
+    step = np.sum(np.abs(np.diff(torque, axis=0)), axis=1)
+    window = step[t[1:] >= start]
+    return float(np.mean(window)) if window.size else 0.0
+
+
 def control_effort(command: np.ndarray, hover_thrust: float, step: float) -> dict[str, float]:
     """Effort of the (N, 4) command [f, tau_x, tau_y, tau_z] (see the module docstring)."""
     thrust = float(np.sum(np.square(command[:, 0] - hover_thrust)) * step)
@@ -141,6 +164,7 @@ def compute_metrics(result: RunResult, jumps: Sequence[float] = PAPER_JUMPS) -> 
         "peak_tilt_rad": float(np.max(tilt_rad)) if len(t) else float("nan"),
         "peak_tilt_deg": float(np.degrees(np.max(tilt_rad))) if len(t) else float("nan"),
         "peak_thrust": float(np.max(command[:, 0])) if len(t) else float("nan"),
+        "chatter": chatter(command[:, 1:4], t),
         "control_effort": control_effort(command, params["m"] * params["g"], h),
         "eso_error": {
             "window": {"start": ESO_START, "jumps": list(jumps), "excluded_after_jump": ESO_JUMP_WINDOW},
@@ -154,6 +178,8 @@ def compute_metrics(result: RunResult, jumps: Sequence[float] = PAPER_JUMPS) -> 
             "iae": "sum_k |e_k| h over t_k in [0, stop)",
             "rms": "sqrt(mean e_k^2) over t_k >= window[0] (10 s, or stop/2 if stop <= 10)",
             "peak_tilt": "max acos(cos(phi) cos(theta))",
+            "chatter": "mean over t_k in [3 s, stop), k >= 1, of |dtau_x|+|dtau_y|+|dtau_z| between "
+                       "consecutive samples [N m per step]",
             "control_effort": "thrust: sum (f - m g)^2 h [N^2 s]; torque: sum (tau_x^2+tau_y^2+tau_z^2) h",
         },
     }

@@ -6,6 +6,9 @@ from pathlib import Path
 
 from .names import CONTROLLER_FMU, PLANT_FMU
 
+#: The scenario source with online metrics (SPEC §8).
+SCENARIO_FMU = "QuadrotorScenario"
+
 
 def _looks_like_root(path: Path) -> bool:
     """A directory holding the workspace Cargo.toml and the python package."""
@@ -36,8 +39,18 @@ def fmu_paths(fmu_dir: Path) -> tuple[Path, Path]:
     return fmu_dir / f"{CONTROLLER_FMU}.fmu", fmu_dir / f"{PLANT_FMU}.fmu"
 
 
+def scenario_fmu_path(fmu_dir: Path) -> Path:
+    """Path of QuadrotorScenario.fmu in ``fmu_dir``."""
+    return Path(fmu_dir) / f"{SCENARIO_FMU}.fmu"
+
+
+def all_fmu_paths(fmu_dir: Path) -> tuple[Path, Path, Path]:
+    """Paths of every shipped FMU: (controller, plant, scenario)."""
+    return (*fmu_paths(fmu_dir), scenario_fmu_path(fmu_dir))
+
+
 def fmus_present(fmu_dir: Path) -> bool:
-    """True when both FMUs exist in ``fmu_dir``."""
+    """True when the controller and plant FMUs (the closed loop's pair) exist in ``fmu_dir``."""
     return all(p.is_file() for p in fmu_paths(fmu_dir))
 
 

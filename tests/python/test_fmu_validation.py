@@ -17,7 +17,7 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
 FMU_DIR = ROOT / "target" / "fmu"
-MODELS = ["QuadrotorController", "QuadrotorPlant"]
+MODELS = ["QuadrotorController", "QuadrotorPlant", "QuadrotorScenario"]
 
 FMI2_FUNCTIONS = [
     "fmi2GetTypesPlatform", "fmi2GetVersion", "fmi2SetDebugLogging", "fmi2Instantiate",
@@ -106,6 +106,21 @@ def test_simulates_alone_for_one_second(fmu):
     assert not [m for m in messages if m[0] >= 3], messages
 
 
+def test_quadfmu_logs_after_fmpy_simulate_fmu(fmu):
+    """fmpy.simulate_fmu(logger=...) leaves fmpy's process-wide log proxy pointing at callbacks
+    it frees; quadfmu re-installs its router before each instantiation (was a segfault)."""
+    import gc
+
+    import fmpy
+    from quadfmu.fmu import FmuInstance
+
+    _, path = fmu
+    fmpy.simulate_fmu(str(path), stop_time=0.01, step_size=1e-3, logger=lambda *args: None)
+    gc.collect()
+    with FmuInstance(path, "after-simulate", logging_on=True) as inst:
+        assert inst.log.messages, "fmi2Instantiate logs with logging on"
+
+
 def test_dll_exports_every_fmi2_function(fmu):
     import pefile
 
@@ -133,12 +148,19 @@ def test_so_exports_every_fmi2_function(fmu):
         assert lib.fmi2GetVersion() == b"2.0"
 
 
-def test_both_fmus_share_one_binary():
+def test_every_fmu_shares_one_binary():
     paths = [FMU_DIR / f"{m}.fmu" for m in MODELS]
     if not all(p.exists() for p in paths):
         pytest.skip("target/fmu/*.fmu absent: run ./build-fmu first")
-    blobs = []
-    for m, p in zip(MODELS, paths):
-        with zipfile.ZipFile(p) as z:
-            blobs.append(z.read(f"binaries/linux64/{m}.so"))
-    assert blobs[0] == blobs[1]
+    for platform, ext in (("linux64", "so"), ("win64", "dll")):
+        blobs = []
+        for m, p in zip(MODELS, paths):
+            with zipfile.ZipFile(p) as z:
+                blobs.append(z.read(f"binaries/{platform}/{m}.{ext}"))
+        assert all(b == blobs[0] for b in blobs[1:]), platform
+
+
+def test_every_registered_model_is_packaged():
+    """MODELS here = the committed modelDescription/*.xml (one per model in export_fmus!)."""
+    committed = sorted(p.stem for p in (ROOT / "modelDescription").glob("*.xml"))
+    assert committed == sorted(MODELS)

@@ -48,6 +48,20 @@ def test_tilt() -> None:
     assert both == pytest.approx(math.acos(math.cos(0.1) * math.cos(0.2)))
 
 
+def test_chatter_by_hand() -> None:
+    t = np.array([2.0, 2.5, 3.0, 3.5, 4.0])
+    tau = np.array([[0.0, 0.0, 0.0],
+                    [9.0, 9.0, 9.0],    # t = 2.5: outside the window
+                    [1.0, -1.0, 0.5],   # t = 3: |1-9| + |-1-9| + |0.5-9| = 8 + 10 + 8.5 = 26.5
+                    [1.0, -1.0, 0.5],   # t = 3.5: 0
+                    [0.0, 1.0, 0.0]])   # t = 4: 1 + 2 + 0.5 = 3.5
+    assert metrics.chatter(tau, t) == pytest.approx((26.5 + 0.0 + 3.5) / 3)
+    # From t = 0 the first sample has no predecessor: 4 differences (27 + 26.5 + 0 + 3.5).
+    assert metrics.chatter(tau, t, start=0.0) == pytest.approx((27.0 + 26.5 + 3.5) / 4)
+    assert metrics.chatter(tau, t, start=5.0) == 0.0
+    assert metrics.chatter(tau[:1], t[:1], start=0.0) == 0.0
+
+
 def test_control_effort() -> None:
     command = np.array([[20.0, 1.0, 0.0, 0.0], [19.62, 0.0, 2.0, -1.0]])
     eff = metrics.control_effort(command, 2.0 * 9.81, 0.5)
@@ -92,6 +106,7 @@ def test_compute_metrics_hand_values() -> None:
     assert m["rms"]["x"] == pytest.approx(0.0)
     assert m["rms"]["z"] == pytest.approx(1.0)
     assert m["peak_thrust"] == 25.0
+    assert m["chatter"] == 0.0  # no sample at t >= 3 s
     assert m["peak_tilt_rad"] == pytest.approx(0.1)
     assert m["control_effort"]["thrust"] == pytest.approx((25 - 19.62) ** 2 * 0.5)
     assert m["finite"] is True and m["samples"] == 4

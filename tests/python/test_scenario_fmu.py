@@ -1,0 +1,180 @@
+"""QuadrotorScenario.fmu (SPEC §8): fmpy validation, its profiles against quadfmu's scenarios, and
+its online metrics against quadfmu.metrics on a closed-loop log of the controller/plant pair.
+
+Needs target/fmu/*.fmu (./build-fmu).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave
+
+from quadfmu import metrics
+from quadfmu.paths import scenario_fmu_path
+from quadfmu.scenarios import SCENARIOS
+from quadfmu.simulation import RunConfig, run
+
+CODES = {"paper": 1, "hover": 2, "step": 3, "figure8": 4, "gusts": 5}
+REFERENCE = ["x_ref", "y_ref", "z_ref", "psi_ref"]
+DISTURBANCE = ["d_x", "d_y", "d_z", "d_phi", "d_theta", "d_psi"]
+INPUTS = ["x", "y", "z", "phi", "theta", "psi", "thrust", "tau_x", "tau_y", "tau_z"]
+#: Times where a profile switches (the grid must hit them exactly).
+BREAKPOINTS = [1.0, 3.0, 4.0, 5.0, 6.0, 9.0, 10.0, 11.0, 12.5, 14.0, 14.5, 15.0, 16.0, 17.0,
+               19.0, 20.0, 30.0, 40.0]
+
+
+@pytest.fixture(scope="module")
+def scenario_fmu(fmu_dir):
+    """(path, unzip directory, model description, name -> value reference)."""
+    path = scenario_fmu_path(fmu_dir)
+    if not path.is_file():
+        pytest.skip(f"{path} absent: run ./build-fmu")
+    md = read_model_description(str(path))
+    unzipped = extract(str(path))
+    return path, unzipped, md, {v.name: v.valueReference for v in md.modelVariables}
+
+
+class Scenario:
+    """One initialised instance of the scenario FMU."""
+
+    def __init__(self, scenario_fmu, start_time: float = 0.0, **params) -> None:
+        _, unzipped, md, self.vr = scenario_fmu
+        self.fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipped, instanceName="scenario",
+                             modelIdentifier=md.coSimulation.modelIdentifier)
+        self.fmu.instantiate()
+        self.fmu.setupExperiment(startTime=start_time)
+        self.fmu.enterInitializationMode()
+        for name, value in params.items():
+            if isinstance(value, bool):
+                self.fmu.setBoolean([self.vr[name]], [value])
+            elif isinstance(value, int):
+                self.fmu.setInteger([self.vr[name]], [value])
+            else:
+                self.fmu.setReal([self.vr[name]], [float(value)])
+        self.fmu.exitInitializationMode()
+
+    def get(self, names) -> list[float]:
+        return self.fmu.getReal([self.vr[n] for n in names])
+
+    def close(self) -> None:
+        self.fmu.terminate()
+        self.fmu.freeInstance()
+
+
+def test_fmpy_validation_reports_no_problems(scenario_fmu):
+    from fmpy.validation import validate_fmu
+
+    assert validate_fmu(str(scenario_fmu[0])) == []
+
+
+def test_variables_and_causalities(scenario_fmu):
+    md = scenario_fmu[2]
+    causality = {v.name: v.causality for v in md.modelVariables}
+    for name in INPUTS:
+        assert causality[name] == "input", name
+    for name in REFERENCE + DISTURBANCE + ["ise.x", "ise.y", "ise.z", "chatter", "peak_tilt",
+                                           "max_error", "rms.x", "rms.y", "rms.z"]:
+        assert causality[name] == "output", name
+    for name in ("scenario", "disturbance", "disturbance_gain", "chatter_start", "rms_start"):
+        assert causality[name] == "parameter", name
+    # Every output depends on no input (no direct feedthrough).
+    assert all(not u.dependencies for u in md.outputs)
+
+
+@pytest.mark.parametrize("name", list(CODES))
+def test_profiles_equal_quadfmus_scenario(scenario_fmu, name):
+    scenario = SCENARIOS[name]
+    grid = np.unique(np.concatenate([np.arange(0, 4001) * 0.01, BREAKPOINTS]))
+    grid = grid[grid <= scenario.stop + 1.0]
+    fmu = Scenario(scenario_fmu, scenario=CODES[name])
+    try:
+        got = [fmu.get(REFERENCE + DISTURBANCE)]
+        for t0, t1 in zip(grid[:-1], grid[1:]):
+            fmu.fmu.doStep(float(t0), float(t1 - t0))  # lands on t1 exactly (Sterbenz)
+            got.append(fmu.get(REFERENCE + DISTURBANCE))
+        assert fmu.get(["stop_time"]) == [scenario.stop]
+    finally:
+        fmu.close()
+    want = np.hstack([scenario.reference(grid), scenario.disturbance(grid)])
+    np.testing.assert_allclose(np.array(got), want, rtol=0, atol=1e-12)
+    if name in ("paper", "gusts"):
+        assert np.count_nonzero(want[:, 4:]) > 100  # the disturbance is really compared
+
+
+def test_disturbance_gain_and_switch(scenario_fmu):
+    t = np.array([0.0, 0.5])
+    profile = SCENARIOS["paper"].disturbance(t)
+    half = Scenario(scenario_fmu, disturbance_gain=0.5)
+    off = Scenario(scenario_fmu, disturbance=False)
+    try:
+        np.testing.assert_array_equal(half.get(DISTURBANCE), 0.5 * profile[0])
+        half.fmu.doStep(0.0, 0.5)
+        np.testing.assert_array_equal(half.get(DISTURBANCE), 0.5 * profile[1])
+        assert off.get(DISTURBANCE) == [0.0] * 6
+    finally:
+        half.close()
+        off.close()
+
+
+@pytest.fixture(scope="module")
+def paper_log(fmu_dir):
+    """The fmpy controller/plant loop, paper scenario, 5 s at h = 1 ms."""
+    return run(RunConfig(fmu_dir=fmu_dir, controller=1, scenario="paper", step=1e-3, stop=5.0))
+
+
+def feed(fmu: Scenario, result) -> None:
+    """Step the scenario FMU alongside the log: inputs held at t_k, fmi2DoStep(t_k, h)."""
+    rows = result.cols(INPUTS)
+    vrs = [fmu.vr[n] for n in INPUTS]
+    reference = result.cols(REFERENCE)
+    for k, t in enumerate(result.t):
+        if k % 500 == 0:  # the FMU's reference output is the one the loop used
+            np.testing.assert_allclose(fmu.get(REFERENCE), reference[k], rtol=0, atol=1e-12)
+        fmu.fmu.setReal(vrs, list(rows[k]))
+        fmu.fmu.doStep(float(t), result.step)
+
+
+def test_online_metrics_equal_python_metrics(scenario_fmu, paper_log):
+    r = paper_log
+    assert len(r) == 5000
+    t, h = r.t, r.step
+    err = metrics.tracking_error(r)
+    torque = r.cols(("tau_x", "tau_y", "tau_z"))
+    fmu = Scenario(scenario_fmu, chatter_start=1.0, rms_start=2.5)
+    try:
+        feed(fmu, r)
+        got = dict(zip(
+            ["ise.x", "ise.y", "ise.z", "chatter", "peak_tilt", "max_error", "rms.x", "rms.y",
+             "rms.z", "peak_thrust"],
+            fmu.get(["ise.x", "ise.y", "ise.z", "chatter", "peak_tilt", "max_error", "rms.x",
+                     "rms.y", "rms.z", "peak_thrust"]),
+        ))
+    finally:
+        fmu.close()
+    want = {
+        **{f"ise.{a}": v for a, v in zip("xyz", metrics.ise(err, h))},
+        "chatter": metrics.chatter(torque, t, start=1.0),
+        "peak_tilt": float(np.max(metrics.tilt(r.col("phi"), r.col("theta")))),
+        "max_error": float(np.max(np.abs(err))),
+        **{f"rms.{a}": v for a, v in zip("xyz", metrics.rms(err, t, 2.5))},
+        "peak_thrust": float(np.max(r.col("thrust"))),
+    }
+    for name, value in want.items():
+        assert got[name] == pytest.approx(value, rel=1e-9, abs=0.0), name
+    assert want["chatter"] > 0.0 and want["peak_tilt"] > 0.1
+
+
+def test_default_windows_equal_compute_metrics(scenario_fmu, paper_log):
+    """Default chatter_start (3 s) = compute_metrics' chatter; RMS window (10 s) not reached: 0."""
+    fmu = Scenario(scenario_fmu)
+    try:
+        feed(fmu, paper_log)
+        chatter, rms_x = fmu.get(["chatter", "rms.x"])
+    finally:
+        fmu.close()
+    m = metrics.compute_metrics(paper_log)
+    assert chatter == pytest.approx(m["chatter"], rel=1e-9, abs=0.0)
+    assert m["chatter"] > 0.0
+    assert rms_x == 0.0
