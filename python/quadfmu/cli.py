@@ -129,6 +129,11 @@ def build_parser() -> argparse.ArgumentParser:
                         help="continue the evaluation log of an interrupted run")
     tune_p.add_argument("--stop", type=float, default=None,
                         help="horizon [s] (default: the scenario's, 40; shorter only for tests)")
+    tune_p.add_argument("--fmu-dir", type=Path, default=None,
+                        help="directory with the FMUs (default: target/fmu under the repository "
+                             "root)")
+    tune_p.add_argument("--json", action="store_true",
+                        help="print the tuned set's document on stdout and nothing else")
     tune_p.add_argument("--loop-fmu", type=Path, default=None,
                         help="the closed-loop FMU (default target/fmu/QuadrotorLoop.fmu)")
     tune_p.add_argument("--log", type=Path, default=None,

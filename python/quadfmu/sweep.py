@@ -59,7 +59,13 @@ class EvaluatorSpec:
         return evaluate
 
 
-class _EvaluatorPlugin:
+def _plugin_base():
+    from distributed import WorkerPlugin
+
+    return WorkerPlugin
+
+
+class _EvaluatorPlugin(_plugin_base()):
     """Dask worker plugin: builds the evaluator when the worker starts (or joins)."""
 
     name = PLUGIN_NAME

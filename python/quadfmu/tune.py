@@ -3,17 +3,18 @@
 * **Objective** ``J = ISE x + ISE y + ISE z`` of the paper scenario at h = 1 ms against the raw
   reference, read from the scenario FMU's outputs (``ise.*``).
 * **Constraints** (the same for all): bounded (``max_error`` < 5 m), actual tilt ≤ 45°, torque
-  chatter ≤ 0.02 N·m per step. An infeasible run scores ``PENALTY·(1 + Σ violations)``, graded so
-  the search can walk back to feasibility; a run that fails outright scores ``FAILED``.
+  chatter ≤ 0.02 N·m per step. An infeasible run scores ``PENALTY·(1 + Σ violations)`` (each
+  relative to its bound), graded so the search can walk back to feasibility; a run that fails
+  outright scores ``FAILED``.
 * **Search space** (:func:`search_space`): every parameter the law reads, the TDs included, read
   from the controller FMU's modelDescription. Each real gain on a log scale in
   [default/10, default·10]; the sliding-mode exponents per channel as two integers, an index into
   the valid ``p/q`` and one into the valid ``m/n`` ratios (odd, reduced, n, q ≤ 9, 1 < p/q < 2,
   p/q ≤ m/n < 2; an ``m/n`` below the chosen ``p/q`` is raised to it).
-* **Optimiser**: optuna's CMA-ES (``CmaEsSampler``, with margin for the integers), started from the
-  FMU's defaults, population ``4 + ⌊3 ln n⌋``, seeded. Each generation is asked in full, evaluated
-  in parallel on Dask, told in trial order: a fixed seed gives the same result on any number of
-  workers.
+* **Optimiser**: optuna's CMA-ES (``CmaEsSampler``, with margin for the integers), started from
+  the FMU's defaults (trial 0 evaluates them as they are) with initial step :data:`SIGMA0`,
+  population ``4 + ⌊3 ln n⌋``, seeded. Each generation is asked in full, evaluated in parallel on
+  Dask and told in trial order: a fixed seed gives the same result on any number of workers.
 * **Log**: every evaluation is appended to a JSON-lines file as it completes (flushed), so
   Ctrl-C leaves a usable log and ``--resume`` replays it (re-asking the same trials, checking the
   parameters match) and continues.
@@ -27,6 +28,7 @@ import os
 import platform
 import sys
 import time
+import warnings
 from dataclasses import dataclass, field
 from fractions import Fraction
 from importlib import metadata
@@ -41,8 +43,14 @@ MAX_ERROR = 5.0
 MAX_TILT = math.radians(45.0)
 MAX_CHATTER = 0.02
 #: Score of an infeasible run: PENALTY·(1 + Σ normalised violations); of a failed run: FAILED.
-PENALTY = 100.0
-FAILED = 1e6
+PENALTY = 1e4
+FAILED = 1e12
+
+#: CMA-ES initial step, in units of each dimension's range (optuna maps every dimension to
+#: [0, 1], log-scaled ones in log space): 0.05 of ln(100) is a factor of 1.26. optuna's default
+#: (1/6, a factor of 2.2) starts so far from the defaults that most of a first generation
+#: chatters far beyond the bound.
+SIGMA0 = 0.05
 
 #: Largest exponent denominator (SPEC §9).
 MAX_DENOMINATOR = 9
@@ -151,7 +159,7 @@ def score(metrics: Mapping[str, Any] | None) -> tuple[float, bool]:
         + max(0.0, metrics["chatter"] / MAX_CHATTER - 1.0)
     )
     if violation > 0.0:
-        return PENALTY * (1.0 + min(violation, 1e3)), False
+        return PENALTY * (1.0 + violation), False
     return float(sum(ise)), True
 
 
@@ -278,11 +286,14 @@ def tune(
     optuna.logging.set_verbosity(optuna.logging.WARNING)
     dists = _distributions(space)
     lam = popsize(len(space.dimensions))
-    sampler = optuna.samplers.CmaEsSampler(
-        x0=space.defaults(), seed=seed, popsize=lam, n_startup_trials=0, with_margin=True,
-        warn_independent_sampling=False,
-    )
+    with warnings.catch_warnings():  # x0 is deprecated (optuna 4.9) and with_margin experimental
+        warnings.simplefilter("ignore")
+        sampler = optuna.samplers.CmaEsSampler(
+            x0=space.defaults(), sigma0=SIGMA0, seed=seed, popsize=lam, n_startup_trials=0,
+            with_margin=True, warn_independent_sampling=False,
+        )
     study = optuna.create_study(direction="minimize", sampler=sampler)
+    study.enqueue_trial(space.defaults())  # trial 0: the start, so J over it is measured
     result = TuneResult(space.controller, space, None, None, math.inf, None)
     best_feasible = math.inf
     number = 0
