@@ -66,6 +66,20 @@ def change(text: str) -> ParamChange:
     return ParamChange(t, name, value)
 
 
+def pose_noise(text: str) -> tuple[float, float, int]:
+    """argparse type for SIGMA_POS,SIGMA_ATT,SEED."""
+    parts = text.split(",")
+    try:
+        if len(parts) != 3:
+            raise ValueError
+        sp, sa, seed = float(parts[0]), float(parts[1]), int(parts[2])
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected SIGMA_POS,SIGMA_ATT,SEED, got {text!r}") from None
+    if not (sp >= 0 and sa >= 0):
+        raise argparse.ArgumentTypeError(f"noise sigmas must be >= 0, got {text!r}")
+    return sp, sa, seed
+
+
 def _common(parser: argparse.ArgumentParser) -> None:
     """Options shared by every sub-command."""
     parser.add_argument("--step", type=float, default=1e-3, help="communication step h [s] (1e-3)")
@@ -87,6 +101,10 @@ def _common(parser: argparse.ArgumentParser) -> None:
                         help="hold every velocity input of the controller at 0 (sensorless test)")
     parser.add_argument("--fmu-logging", action="store_true",
                         help="instantiate the FMUs with loggingOn = true")
+    parser.add_argument("--pose-noise", type=pose_noise, default=None,
+                        metavar="SIGMA_POS,SIGMA_ATT,SEED",
+                        help="Gaussian noise on the pose the controller measures (m, rad, seed); "
+                             "SPEC §9 uses 1e-3,1e-3,1")
     parser.add_argument("--gains", type=gains_path, action="append", default=[], metavar="FILE",
                         help="apply a gains file (tuning/<controller>.json, or its name: cgnftsmc, "
                              "paper-table2, ...) to the controller it names (repeatable)")
@@ -113,6 +131,12 @@ def build_parser() -> argparse.ArgumentParser:
     paper_p = sub.add_parser("paper", help="all four controllers on the paper scenario vs Table 3")
     paper_p.add_argument("--jobs", type=int, default=1, help="parallel runs (processes)")
     _common(paper_p)
+    report_p = sub.add_parser("report", help="judge the committed tuned sets on held-out cases "
+                              "(tuning/report.json, docs/img/convergence.png, tuned_vs_default.png)")
+    report_p.add_argument("--fmu-dir", type=Path, default=None, help="directory with the FMUs")
+    report_p.add_argument("--tuning-dir", type=Path, default=None, help="default tuning/")
+    report_p.add_argument("--img-dir", type=Path, default=None, help="default docs/img/")
+    report_p.add_argument("--jobs", type=_positive_int, default=2, help="parallel runs")
     tune_p = sub.add_parser("tune", help="SPEC §9 tuning of one controller (CMA-ES on Dask)")
     tune_p.add_argument("--controller", type=controller_id, required=True,
                         help="cgnftsmc|nftsmc|pdeso|pid or 1-4")
@@ -197,7 +221,7 @@ def _config(args: argparse.Namespace, controller: int, scenario: str,
         fmu_dir=_fmu_dir(args),
         controller=controller, scenario=scenario, step=args.step, stop=args.stop,
         params=_gains_for(gains, controller) + tuple(args.param), changes=tuple(changes),
-        zero_velocity=args.zero_velocity,
+        zero_velocity=args.zero_velocity, pose_noise=args.pose_noise,
         logging_on=args.fmu_logging, progress=not args.json and sys.stderr.isatty(),
     )
 
@@ -272,29 +296,52 @@ def _paper_job(config: RunConfig, out: str, plots: bool, csv: bool) -> tuple[int
     return config.controller, doc, result
 
 
-def cmd_paper(args: argparse.Namespace) -> int:
-    """``paper``: all four controllers on the paper scenario, ISE table beside Table 3."""
-    out = args.out if args.out is not None else repo_root() / "results" / "paper"
-    gains = _load_gains(args)
-    configs = [_config(args, c, "paper", gains=gains) for c in (1, 2, 3, 4)]
-    if args.jobs > 1:  # progress bars of parallel workers would overwrite each other
-        configs = [replace(c, progress=False) for c in configs]
-    plots, csv = not args.no_plots, not args.no_csv
-    if args.jobs > 1:
-        with ProcessPoolExecutor(max_workers=args.jobs) as pool:
-            futures = [pool.submit(_paper_job, c, str(out), plots, csv) for c in configs]
-            outcomes = [f.result() for f in futures]
-    else:
-        outcomes = [_with_gains_context(gains, _paper_job, c, str(out), plots, csv)
-                    for c in configs]
-    docs = {c: doc for c, doc, _ in outcomes}
-    summary = _paper_summary(docs)
-    if plots:
-        from .plots import plot_comparison
+def _paper_sets(args: argparse.Namespace) -> dict[str, list[Gains]]:
+    """The parameter sets of the paper job: ``--gains`` as given, else Table 2 and the tuned sets
+    (``tuning/<controller>.json``, those that exist)."""
+    if args.gains:
+        return {"gains": _load_gains(args)}
+    variables = controller_variables(fmu_paths(_fmu_dir(args))[0])
+    tuning = repo_root() / "tuning"
+    sets = {"table2": [load_gains(tuning / "paper-table2.json", variables)]}
+    tuned = [load_gains(p, variables) for key in CONTROLLERS
+             if (p := tuning / f"{key}.json").is_file()]
+    if tuned:
+        sets["tuned"] = tuned
+    return sets
 
-        results = {c: r for c, _, r in outcomes}
-        ise = {c: [docs[c]["metrics"]["ise"][a] for a in "xyz"] for c in docs}
-        summary["files"] = [str(plot_comparison(results, ise, out / "comparison.png", PAPER_ISE))]
+
+def cmd_paper(args: argparse.Namespace) -> int:
+    """``paper``: all four controllers on the paper scenario, ISE beside Table 3, for the paper's
+    Table 2 gains and for the tuned sets (or for ``--gains``)."""
+    out = args.out if args.out is not None else repo_root() / "results" / "paper"
+    plots, csv = not args.no_plots, not args.no_csv
+    summary: dict[str, Any] = {"sets": {}}
+    for set_name, gains in _paper_sets(args).items():
+        configs = [_config(args, c, "paper", gains=gains) for c in (1, 2, 3, 4)]
+        set_out = str(out / set_name)
+        if args.jobs > 1:  # progress bars of parallel workers would overwrite each other
+            configs = [replace(c, progress=False) for c in configs]
+            with ProcessPoolExecutor(max_workers=args.jobs) as pool:
+                futures = [pool.submit(_paper_job, c, set_out, plots, csv) for c in configs]
+                outcomes = [f.result() for f in futures]
+        else:
+            outcomes = [_with_gains_context(gains, _paper_job, c, set_out, plots, csv)
+                        for c in configs]
+        docs = {c: doc for c, doc, _ in outcomes}
+        set_summary = _paper_summary(docs)
+        set_summary["gains"] = {CONTROLLER_LABELS[c]: [str(g.path) for g in gains
+                                                       if g.controller in (None, c)]
+                                for c in docs}
+        if plots:
+            from .plots import plot_comparison
+
+            results = {c: r for c, _, r in outcomes}
+            ise = {c: [docs[c]["metrics"]["ise"][a] for a in "xyz"] for c in docs}
+            set_summary["files"] = [str(plot_comparison(results, ise, out / f"comparison_{set_name}.png",
+                                                        PAPER_ISE))]
+        summary["sets"][set_name] = set_summary
+        summary["settings"], summary["versions"] = set_summary["settings"], set_summary["versions"]
     write_json(summary, out / "summary.json")
     if args.json:
         print(dumps(summary))
@@ -305,7 +352,7 @@ def cmd_paper(args: argparse.Namespace) -> int:
 
 
 def _paper_summary(docs: dict[int, dict[str, Any]]) -> dict[str, Any]:
-    """The paper job's summary document (ISE measured and from the paper, per controller)."""
+    """One set's summary (ISE measured and from the paper, RMS, chatter, per controller)."""
     any_doc = next(iter(docs.values()))
     return {
         "ise": {
@@ -313,6 +360,7 @@ def _paper_summary(docs: dict[int, dict[str, Any]]) -> dict[str, Any]:
                 "fmu": docs[c]["metrics"]["ise"],
                 "paper": dict(zip("xyz", PAPER_ISE[c])),
                 "rms": docs[c]["metrics"]["rms"],
+                "chatter": docs[c]["metrics"]["chatter"],
                 "peak_tilt_deg": docs[c]["metrics"]["peak_tilt_deg"],
                 "peak_thrust": docs[c]["metrics"]["peak_thrust"],
             }
@@ -324,18 +372,28 @@ def _paper_summary(docs: dict[int, dict[str, Any]]) -> dict[str, Any]:
 
 
 def format_ise_table(summary: dict[str, Any]) -> str:
-    """The ISE table, measured beside the paper's Table 3."""
+    """Table 3 three ways: the paper's ISE, then ours for each parameter set."""
     s = summary["settings"]
     lines = [
         f"ISE [m² s] of x, y, z: paper scenario, h = {s['step']} s, t_k in [0, {s['stop']}) "
-        "(rectangle rule), vs paper Table 3",
-        f"{'controller':<10} | {'x (FMU)':>10} {'x (paper)':>10} | {'y (FMU)':>10} {'y (paper)':>10}"
-        f" | {'z (FMU)':>10} {'z (paper)':>10}",
-        "-" * 82,
+        "(rectangle rule); RMS over [10, stop) s; chatter (SPEC §9) [N·m/step]",
+        f"{'controller':<10} {'set':<8} | {'ISE x':>9} {'ISE y':>9} {'ISE z':>9} | "
+        f"{'RMS x':>7} {'RMS y':>7} {'RMS z':>7} [mm] | {'chatter':>8}",
+        "-" * 92,
     ]
-    for label, row in summary["ise"].items():
-        cells = " | ".join(f"{row['fmu'][a]:>10.4g} {row['paper'][a]:>10.4g}" for a in "xyz")
-        lines.append(f"{label:<10} | {cells}")
+    first = next(iter(summary["sets"].values()))
+    for label, row in first["ise"].items():
+        p = row["paper"]
+        lines.append(f"{label:<10} {'paper':<8} | {p['x']:>9.4g} {p['y']:>9.4g} {p['z']:>9.4g} |")
+        for set_name, set_summary in summary["sets"].items():
+            r = set_summary["ise"].get(label)
+            if r is None:
+                continue
+            ise, rms = r["fmu"], r["rms"]
+            lines.append(
+                f"{'':<10} {set_name:<8} | {ise['x']:>9.4g} {ise['y']:>9.4g} {ise['z']:>9.4g} | "
+                f"{1e3 * rms['x']:>7.2f} {1e3 * rms['y']:>7.2f} {1e3 * rms['z']:>7.2f}      | "
+                f"{r['chatter']:>8.4f}")
     return "\n".join(lines)
 
 
@@ -405,7 +463,16 @@ def cmd_tune(args: argparse.Namespace) -> int:
     return 0
 
 
-COMMANDS = {"run": cmd_run, "paper": cmd_paper, "crosscheck": cmd_crosscheck, "tune": cmd_tune}
+def cmd_report(args: argparse.Namespace) -> int:
+    """``report``: the tuned sets on the paper scenario, with noise, and held out."""
+    from .report import main_report
+
+    doc = main_report(args.fmu_dir, args.tuning_dir, args.img_dir, args.jobs)
+    print(doc["markdown"])
+    return 0
+
+
+COMMANDS = {"report": cmd_report, "run": cmd_run, "paper": cmd_paper, "crosscheck": cmd_crosscheck, "tune": cmd_tune}
 
 
 def main(argv: Sequence[str] | None = None) -> int:

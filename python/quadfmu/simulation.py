@@ -3,7 +3,9 @@
 Order at each communication point t_k (t_k computed as ``k*h``, never accumulated):
 
 1. ``plant.getReal(pose + rates)``
-2. ``controller.setReal(reference(t_k) + pose + rates)`` (rates 0 in ``zero_velocity`` mode)
+2. ``controller.setReal(reference(t_k) + pose + rates)`` (rates 0 in ``zero_velocity`` mode;
+   with ``pose_noise`` the pose the controller sees has Gaussian noise added, the plant's and the
+   metrics' pose none)
 3. ``controller.getReal(thrust tau_x tau_y tau_z + logged extras)``
 4. ``plant.setReal(thrust tau_x tau_y tau_z omega_1..4 + d(t_k))`` (the plant uses the rotor
    speeds only in its rotor-speed input mode, ``plant.input_mode``)
@@ -84,6 +86,9 @@ class RunConfig:
     params: tuple[tuple[str, Any], ...] = ()
     changes: tuple[ParamChange, ...] = ()
     zero_velocity: bool = False
+    #: (σ on x, y, z [m], σ on φ, θ, ψ [rad], seed): Gaussian noise on the measured pose (SPEC §9
+    #: reports chatter with (1e-3, 1e-3, seed)); None: noise-free.
+    pose_noise: tuple[float, float, int] | None = None
     logging_on: bool = False
     progress: bool = False
 
@@ -144,6 +149,17 @@ class _Channel:
         self.values = np.ctypeslib.as_array(self.buffer)
 
 
+def _pose_noise(spec: tuple[float, float, int] | None, n: int) -> np.ndarray | None:
+    """(n, 6) Gaussian pose noise from numpy's PCG64 with the given seed, or None."""
+    if spec is None:
+        return None
+    sigma_pos, sigma_att, seed = spec
+    if not (sigma_pos >= 0 and sigma_att >= 0 and math.isfinite(sigma_pos + sigma_att)):
+        raise ParameterError(f"pose noise sigmas must be finite and >= 0, got {spec[:2]}")
+    scale = np.array([sigma_pos] * 3 + [sigma_att] * 3)
+    return np.random.default_rng(int(seed)).standard_normal((n, 6)) * scale
+
+
 def versions() -> dict[str, str]:
     """Versions of Python and the packages used."""
     out = {"python": platform.python_version()}
@@ -173,6 +189,7 @@ class CoSimulation:
         self.times = np.arange(self.n_steps) * self.h
         self.reference = np.ascontiguousarray(self.scenario.reference(self.times))
         self.disturbance = np.ascontiguousarray(self.scenario.disturbance(self.times))
+        self.noise = _pose_noise(config.pose_noise, self.n_steps)
         self.plant_extra = _extra_outputs(self.plant.variables, PLANT_OUTPUTS)
         self.controller_extra = _extra_outputs(self.controller.variables, CONTROLLER_OUTPUTS)
         self._plant_out = _Channel(self.plant, PLANT_OUTPUTS + self.plant_extra)
@@ -297,6 +314,7 @@ class CoSimulation:
         c_get, c_set, c_step = cs.fmi2GetReal, cs.fmi2SetReal, cs.fmi2DoStep
         n_pose_rates = len(PLANT_OUTPUTS)
         zero_velocity = self.config.zero_velocity
+        noise = self.noise
         stage, k = 0, k_start
         try:
             for k in range(k_start, k_end):
@@ -307,6 +325,8 @@ class CoSimulation:
                 c_in_vals[4:] = p_vals[:n_pose_rates]
                 if zero_velocity:
                     c_in_vals[_RATES_AT:] = 0.0
+                if noise is not None:
+                    c_in_vals[4:_RATES_AT] += noise[k]
                 stage = 1
                 c_set(cc, c_in.vrs, c_in.n, c_in.buffer)
                 stage = 2

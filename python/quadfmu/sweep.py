@@ -120,12 +120,10 @@ class DaskRunner:
                                         dashboard_address=None, silence_logs=logging.ERROR)
             self.client = Client(self.cluster)
         self.client.register_plugin(_EvaluatorPlugin(spec), name=PLUGIN_NAME)
-
-    @property
-    def description(self) -> str:
         n = len(self.client.scheduler_info(n_workers=-1).get("workers", {}))
-        kind = "LocalCluster" if self.cluster is not None else "cluster"
-        return f"dask {kind}, {n} worker(s)"
+        kind = "LocalCluster" if self.cluster is not None else f"scheduler {scheduler}"
+        #: What ran the evaluations (for the results file).
+        self.description = f"dask {kind}, {n} worker(s) at start"
 
     def map(self, points: Sequence[Mapping[str, Any]]) -> Iterable[tuple[int, dict[str, Any]]]:
         from distributed import as_completed
