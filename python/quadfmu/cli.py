@@ -18,6 +18,7 @@ from typing import Any, Sequence
 from .errors import FmuError, QuadFmuError
 from .fmu import controller_variables
 from .gains import Gains, gains_path, load_gains
+from .vehicles import Vehicle, load_vehicle
 from .metrics import compute_metrics
 from .names import CONTROLLER_LABELS, CONTROLLERS, LOOP_FMU, PAPER_ISE
 from .paths import default_fmu_dir, fmu_paths, repo_root
@@ -105,6 +106,9 @@ def _common(parser: argparse.ArgumentParser) -> None:
                         metavar="SIGMA_POS,SIGMA_ATT,SEED",
                         help="Gaussian noise on the pose the controller measures (m, rad, seed); "
                              "SPEC §9 uses 1e-3,1e-3,1")
+    parser.add_argument("--vehicle", default=None, metavar="NAME",
+                        help="apply a vehicle preset vehicles/NAME.json to both FMUs "
+                             "(before --gains and --param)")
     parser.add_argument("--gains", type=gains_path, action="append", default=[], metavar="FILE",
                         help="apply a gains file (tuning/<controller>.json, or its name: cgnftsmc, "
                              "paper-table2, ...) to the controller it names (repeatable)")
@@ -137,6 +141,26 @@ def build_parser() -> argparse.ArgumentParser:
     report_p.add_argument("--tuning-dir", type=Path, default=None, help="default tuning/")
     report_p.add_argument("--img-dir", type=Path, default=None, help="default docs/img/")
     report_p.add_argument("--jobs", type=_positive_int, default=2, help="parallel runs")
+    rob_p = sub.add_parser("robust", help="SPEC §10 Monte Carlo of one controller on a vehicle "
+                           "(Dask)")
+    rob_p.add_argument("--controller", type=controller_id, required=True,
+                       help="cgnftsmc|nftsmc|pdeso|pid or 1-4")
+    rob_p.add_argument("--vehicle", required=True, metavar="NAME", help="vehicles/NAME.json")
+    rob_p.add_argument("--runs", type=_positive_int, default=200, help="Monte Carlo runs (200)")
+    rob_p.add_argument("--seed", type=int, required=True, help="Monte Carlo seed")
+    rob_p.add_argument("--workers", type=_non_negative_int, default=None,
+                       help="Dask LocalCluster workers (default: one per core; 0: serial)")
+    rob_p.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                       help="join this Dask scheduler instead of a LocalCluster")
+    rob_p.add_argument("--scenario", choices=sorted(SCENARIOS), default="paper")
+    rob_p.add_argument("--stop", type=float, default=None, help="horizon [s] (the scenario's)")
+    rob_p.add_argument("--gains", type=gains_path, default=None, metavar="FILE",
+                       help="gains file (default tuning/<vehicle>/<controller>.json if it "
+                            "exists, else the preset's settings)")
+    rob_p.add_argument("--fmu-dir", type=Path, default=None, help="directory with the FMUs")
+    rob_p.add_argument("--out", type=Path, default=None,
+                       help="results directory (default robustness/<vehicle>/)")
+    rob_p.add_argument("--json", action="store_true", help="print the summary as JSON")
     tune_p = sub.add_parser("tune", help="SPEC §9 tuning of one controller (CMA-ES on Dask)")
     tune_p.add_argument("--controller", type=controller_id, required=True,
                         help="cgnftsmc|nftsmc|pdeso|pid or 1-4")
@@ -214,13 +238,24 @@ def _with_gains_context(gains: Sequence[Gains], fn, *args):
         raise QuadFmuError(f"with gains from {files}: {err}") from None
 
 
+def _vehicle(args: argparse.Namespace) -> Vehicle | None:
+    """The ``--vehicle`` preset, checked against both FMUs' variables (None without one)."""
+    if not getattr(args, "vehicle", None):
+        return None
+    controller_path, plant_path = fmu_paths(_fmu_dir(args))
+    return load_vehicle(args.vehicle, controller_variables(plant_path),
+                        controller_variables(controller_path))
+
+
 def _config(args: argparse.Namespace, controller: int, scenario: str,
-            changes: Sequence[ParamChange] = (), gains: Sequence[Gains] = ()) -> RunConfig:
-    """RunConfig from parsed options (gains first, so --param overrides them)."""
+            changes: Sequence[ParamChange] = (), gains: Sequence[Gains] = (),
+            vehicle: Vehicle | None = None) -> RunConfig:
+    """RunConfig from parsed options (vehicle, then gains, then --param: later ones win)."""
+    base = vehicle.assignments() if vehicle is not None else ()
     return RunConfig(
         fmu_dir=_fmu_dir(args),
         controller=controller, scenario=scenario, step=args.step, stop=args.stop,
-        params=_gains_for(gains, controller) + tuple(args.param), changes=tuple(changes),
+        params=base + _gains_for(gains, controller) + tuple(args.param), changes=tuple(changes),
         zero_velocity=args.zero_velocity, pose_noise=args.pose_noise,
         logging_on=args.fmu_logging, progress=not args.json and sys.stderr.isatty(),
     )
@@ -261,7 +296,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     if gains and all(g.controller not in (None, controller) for g in gains):
         raise QuadFmuError(f"{gains[0].path} holds gains for another controller than "
                            f"{CONTROLLER_LABELS[controller]}")
-    config = _config(args, controller, args.scenario, args.change, gains)
+    config = _config(args, controller, args.scenario, args.change, gains, _vehicle(args))
     result = _with_gains_context(gains, run, config)
     doc = document(result)
     out = args.out if args.out is not None else repo_root() / "results" / "run"
@@ -296,13 +331,21 @@ def _paper_job(config: RunConfig, out: str, plots: bool, csv: bool) -> tuple[int
     return config.controller, doc, result
 
 
-def _paper_sets(args: argparse.Namespace) -> dict[str, list[Gains]]:
-    """The parameter sets of the paper job: ``--gains`` as given, else Table 2 and the tuned sets
-    (``tuning/<controller>.json``, those that exist)."""
+def _paper_sets(args: argparse.Namespace, vehicle: Vehicle | None = None) -> dict[str, list[Gains]]:
+    """The parameter sets of the paper job: ``--gains`` as given; else Table 2 and the tuned sets
+    (``tuning/<controller>.json``, those that exist); with a vehicle other than the paper's, the
+    vehicle's own settings and its tuned sets (``tuning/<vehicle>/<controller>.json``)."""
     if args.gains:
         return {"gains": _load_gains(args)}
     variables = controller_variables(fmu_paths(_fmu_dir(args))[0])
     tuning = repo_root() / "tuning"
+    if vehicle is not None and vehicle.name != "paper":
+        sets: dict[str, list[Gains]] = {"preset": []}
+        tuned = [load_gains(p, variables) for key in CONTROLLERS
+                 if (p := tuning / vehicle.name / f"{key}.json").is_file()]
+        if tuned:
+            sets["tuned"] = tuned
+        return sets
     sets = {"table2": [load_gains(tuning / "paper-table2.json", variables)]}
     tuned = [load_gains(p, variables) for key in CONTROLLERS
              if (p := tuning / f"{key}.json").is_file()]
@@ -317,8 +360,9 @@ def cmd_paper(args: argparse.Namespace) -> int:
     out = args.out if args.out is not None else repo_root() / "results" / "paper"
     plots, csv = not args.no_plots, not args.no_csv
     summary: dict[str, Any] = {"sets": {}}
-    for set_name, gains in _paper_sets(args).items():
-        configs = [_config(args, c, "paper", gains=gains) for c in (1, 2, 3, 4)]
+    vehicle = _vehicle(args)
+    for set_name, gains in _paper_sets(args, vehicle).items():
+        configs = [_config(args, c, "paper", gains=gains, vehicle=vehicle) for c in (1, 2, 3, 4)]
         set_out = str(out / set_name)
         if args.jobs > 1:  # progress bars of parallel workers would overwrite each other
             configs = [replace(c, progress=False) for c in configs]
@@ -428,12 +472,18 @@ def cmd_tune(args: argparse.Namespace) -> int:
     root = repo_root()
     loop_fmu = args.loop_fmu or _fmu_dir(args) / f"{LOOP_FMU}.fmu"
     starts = {n: v.start for n, v in controller_variables(fmu_paths(_fmu_dir(args))[0]).items()}
+    vehicle = _vehicle(args)
+    sub = () if vehicle is None else (vehicle.name,)
+    if vehicle is not None:
+        starts = vehicle.controller_starts(starts)
     space = search_space(key, starts)
     stop = args.stop if args.stop is not None else SCENARIOS["paper"].stop
-    log_path = args.log or root / "results" / "tune" / f"{key}.jsonl"
+    log_path = args.log or root.joinpath("results", "tune", *sub, f"{key}.jsonl")
     workers = cpu_count() if args.workers is None else args.workers
-    spec = EvaluatorSpec.from_path(loop_fmu, scenario=1, stop=stop)
-    log = EvaluationLog(log_path, header(space, args.seed, stop, "paper"), args.resume)
+    base = vehicle.assignments() if vehicle is not None else ()
+    spec = EvaluatorSpec.from_path(loop_fmu, scenario=1, stop=stop, base=base)
+    log = EvaluationLog(log_path, header(space, args.seed, stop, "paper", vehicle=sub[0] if sub else None),
+                        args.resume)
     runner = make_runner(spec, workers, args.scheduler)
     try:
         result = tune(space, runner, args.budget, args.seed, log,
@@ -446,7 +496,10 @@ def cmd_tune(args: argparse.Namespace) -> int:
         log.close()
         runner.close()
     doc = summary(result, args.budget, args.seed, stop, runner.description)
-    out = args.out if args.out is not None else root / "tuning"
+    if vehicle is not None:
+        doc["vehicle"] = {"name": vehicle.name, "plant": dict(vehicle.plant),
+                          "controller": dict(vehicle.controller)}
+    out = args.out if args.out is not None else root.joinpath("tuning", *sub)
     out.mkdir(parents=True, exist_ok=True)
     json_path = write_json(doc, out / f"{key}.json")
     write_ssv(out / f"{key}.ssv", doc["parameters"], f"{key} tuned (seed {args.seed}, "
@@ -463,6 +516,66 @@ def cmd_tune(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_robust(args: argparse.Namespace) -> int:
+    """``robust``: the Monte Carlo; writes robustness/<vehicle>/<controller>.json and box plots."""
+    from .robust import PairSpec, monte_carlo, plot_boxes, summarise
+    from .sweep import make_runner
+    from .tune import cpu_count
+
+    key = controller_key(args.controller)
+    root = repo_root()
+    controller_path, plant_path = fmu_paths(_fmu_dir(args))
+    vehicle = _vehicle(args)
+    assert vehicle is not None
+    gains_file = args.gains or root / "tuning" / vehicle.name / f"{key}.json"
+    gains = []
+    if args.gains or gains_file.is_file():
+        gains = [load_gains(gains_file, controller_variables(controller_path))]
+    base = vehicle.assignments() + _gains_for(gains, args.controller)
+    plant_starts = {n: v.start for n, v in controller_variables(plant_path).items()}
+    preset = dict(vehicle.plant)
+    nominal = {k: float(preset.get(k, plant_starts[k]))
+               for k in ("m", "Ix", "Iy", "Iz", "k1", "k2", "k3", "k4", "k5", "k6")}
+    try:
+        spec = PairSpec(controller_path.read_bytes(), plant_path.read_bytes(), args.controller,
+                        args.scenario, base, args.stop)
+    except OSError as err:
+        raise QuadFmuError(f"cannot read the FMUs: {err}") from None
+    workers = cpu_count() if args.workers is None else args.workers
+    runner = make_runner(spec, workers, args.scheduler)
+    try:
+        runs = monte_carlo(runner, key, args.seed, args.runs, nominal,
+                           progress=not args.json and sys.stderr.isatty())
+    finally:
+        runner.close()
+    summary = summarise(runs)
+    out = args.out if args.out is not None else root / "robustness" / vehicle.name
+    doc = {"controller": key, "vehicle": vehicle.name, "scenario": args.scenario,
+           "seed": args.seed, "gains": [str(g.path) for g in gains], "summary": summary,
+           "draws": {"mass_inertia": "x U(0.7, 1.3) each", "drag": "x logU(0.5, 2) each",
+                     "pose_noise": "sigma 1 mm, 1 mrad", "failure": "error, non-finite, or "
+                     "|e| >= 1 m after 10 s"},
+           "workers": runner.description, "versions": versions(), "runs_detail": runs}
+    out.mkdir(parents=True, exist_ok=True)
+    path = write_json(doc, out / f"{key}.json")
+    plot = plot_boxes(out, root / "docs" / "img" / f"robust_{vehicle.name}.png"
+                      if args.out is None else out / "boxes.png", vehicle.name)
+    if args.json:
+        print(dumps(summary))
+    else:
+        s = summary
+        print(f"{CONTROLLER_LABELS[args.controller]} on {vehicle.name}: {s['runs']} runs, "
+              f"{s['failures']} failures; J median {s['J'].get('median', float('nan')):.4g}, "
+              f"RMS x/y/z median {s['rms_mm']['x'].get('median', float('nan')):.2f} / "
+              f"{s['rms_mm']['y'].get('median', float('nan')):.2f} / "
+              f"{s['rms_mm']['z'].get('median', float('nan')):.2f} mm, peak tilt p95 "
+              f"{s['peak_tilt_deg'].get('p95', float('nan')):.1f}°")
+        for f in s["failed_runs"]:
+            print(f"  failed run {f['index']} (seed {f['seed']}): {f['reason']}")
+        print(f"wrote {path} and {plot}")
+    return 0
+
+
 def cmd_report(args: argparse.Namespace) -> int:
     """``report``: the tuned sets on the paper scenario, with noise, and held out."""
     from .report import main_report
@@ -472,7 +585,7 @@ def cmd_report(args: argparse.Namespace) -> int:
     return 0
 
 
-COMMANDS = {"report": cmd_report, "run": cmd_run, "paper": cmd_paper, "crosscheck": cmd_crosscheck, "tune": cmd_tune}
+COMMANDS = {"robust": cmd_robust, "report": cmd_report, "run": cmd_run, "paper": cmd_paper, "crosscheck": cmd_crosscheck, "tune": cmd_tune}
 
 
 def main(argv: Sequence[str] | None = None) -> int:

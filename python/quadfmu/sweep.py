@@ -34,14 +34,17 @@ class EvaluatorSpec:
     fmu_bytes: bytes
     scenario: int
     stop: float | None
+    #: Assignments applied before each evaluation's own (a vehicle preset).
+    base: tuple[tuple[str, Any], ...] = ()
 
     @classmethod
-    def from_path(cls, path: Path, scenario: int = 1, stop: float | None = None) -> "EvaluatorSpec":
+    def from_path(cls, path: Path, scenario: int = 1, stop: float | None = None,
+                  base: tuple[tuple[str, Any], ...] = ()) -> "EvaluatorSpec":
         try:
             data = Path(path).read_bytes()
         except OSError as err:
             raise SweepError(f"cannot read {path}: {err.strerror}") from None
-        return cls(Path(path).name, data, scenario, stop)
+        return cls(Path(path).name, data, scenario, stop, tuple(base))
 
     def build(self, directory: Path) -> Callable[[Mapping[str, Any]], Mapping[str, Any]]:
         """The evaluator, with the FMU written into ``directory``."""
@@ -50,10 +53,10 @@ class EvaluatorSpec:
         path = Path(directory) / self.fmu_name
         path.write_bytes(self.fmu_bytes)
         evaluator = LoopEvaluator(path)
-        scenario, stop = self.scenario, self.stop
+        scenario, stop, base = self.scenario, self.stop, dict(self.base)
 
         def evaluate(assignments: Mapping[str, Any]) -> Mapping[str, Any]:
-            return evaluator.evaluate(assignments, scenario=scenario, stop=stop)
+            return evaluator.evaluate({**base, **assignments}, scenario=scenario, stop=stop)
 
         evaluate.close = evaluator.close  # type: ignore[attr-defined]
         return evaluate

@@ -193,7 +193,7 @@ class EvaluationLog:
         if resume and path.exists():
             self.records = read_log(path)
             old = json.loads(header_path.read_text()) if header_path.exists() else {}
-            for key in ("controller", "seed", "stop", "scenario", "space", "popsize"):
+            for key in ("controller", "seed", "stop", "scenario", "vehicle", "space", "popsize"):
                 if old.get(key) != header.get(key):
                     raise TuneError(f"{path}: cannot resume, {key} differs "
                                     f"(log {old.get(key)!r}, now {header.get(key)!r})")
@@ -346,10 +346,12 @@ def _same(a: float, b: float) -> bool:
     return float(a) == float(b)
 
 
-def header(space: SearchSpace, seed: int, stop: float, scenario: str) -> dict[str, Any]:
+def header(space: SearchSpace, seed: int, stop: float, scenario: str,
+           vehicle: str | None = None) -> dict[str, Any]:
     """What must match for ``--resume``."""
     return {
         "controller": space.controller, "seed": seed, "stop": stop, "scenario": scenario,
+        "vehicle": vehicle,
         "space": [[d.name, d.kind, d.low, d.high, d.default] for d in space.dimensions],
         "popsize": popsize(len(space.dimensions)),
     }

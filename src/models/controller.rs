@@ -190,6 +190,9 @@ fn table() -> Vec<Variable<Controller>> {
     real!(t, "C_T", tunable, Some("N.s2"), "rotor thrust coefficient of the mixer"; core.params.mixer.c_t);
     real!(t, "C_M", tunable, Some("N.m.s2"), "rotor drag-torque coefficient of the mixer"; core.params.mixer.c_m);
     real!(t, "omega_max", tunable, Some("rad/s"), "rotor speed limit of the mixer outputs"; core.params.omega_max);
+    real!(t, "omega_min", tunable, Some("rad/s"), "lowest rotor speed, used by the allocation"; core.params.omega_min);
+    boolean!(t, "allocation", fixed, "saturation-aware allocation: thrust and torques become what rotors in [omega_min, omega_max] deliver (roll/pitch first, then thrust, yaw last), and the ESOs see that; off: ideal actuators (the paper)"; core.params.allocation);
+    real!(t, "motor_tau", tunable, Some("s"), "motor time constant the allocation assumes (0: none); the ESOs then see what the estimated rotor speeds deliver"; core.params.motor_tau);
     channel_parameters!(t, 0, "x", "m");
     channel_parameters!(t, 1, "y", "m");
     channel_parameters!(t, 2, "z", "m");

@@ -145,6 +145,17 @@ pub struct ControllerParams {
     pub mixer: Mixer,
     /// Rotor speed limit of the mixer outputs, rad/s.
     pub omega_max: f64,
+    /// Lowest rotor speed (used by the allocation), rad/s.
+    pub omega_min: f64,
+    /// Saturation-aware allocation ([`Mixer::allocate`]): the outputs `thrust`, `τ` become what
+    /// rotors inside `[omega_min, omega_max]` deliver (roll/pitch first, then thrust, yaw last)
+    /// and the ESOs and PID anti-windup see those. Off (the paper's ideal actuators): `(f, τ)`
+    /// are output as the laws ask, the rotor speeds only clipped.
+    pub allocation: bool,
+    /// Motor time constant the allocation assumes, s (0: rotors follow at once). With it, the
+    /// controller tracks its estimate of the rotor speeds (exact first-order lag) and feeds the
+    /// ESOs what those deliver.
+    pub motor_tau: f64,
 }
 
 fn position_channel(k1: f64, r1: f64) -> ChannelParams {
@@ -250,6 +261,9 @@ impl Default for ControllerParams {
             },
             mixer: Mixer::default(),
             omega_max: 1500.0,
+            omega_min: 0.0,
+            allocation: false,
+            motor_tau: 0.0,
         }
     }
 }
@@ -289,7 +303,16 @@ impl ControllerParams {
         positive("l", self.mixer.l)?;
         positive("C_T", self.mixer.c_t)?;
         positive("C_M", self.mixer.c_m)?;
-        positive("omega_max", self.omega_max)
+        positive("omega_max", self.omega_max)?;
+        crate::error::non_negative("omega_min", self.omega_min)?;
+        if self.omega_min >= self.omega_max {
+            return Err(ParamError::new(
+                "omega_min",
+                self.omega_min,
+                Rule::Ordered("omega_min < omega_max"),
+            ));
+        }
+        crate::error::non_negative("motor_tau", self.motor_tau)
     }
 
     /// Check that the ESO discretisation is stable at communication step `h`.
@@ -395,6 +418,8 @@ pub struct ChannelState {
 pub struct Controller {
     pub params: ControllerParams,
     pub channels: [ChannelState; 6],
+    /// Estimated rotor speeds (with `allocation` and `motor_tau > 0`), rad/s.
+    pub rotor: [f64; 4],
     /// False until the first [`Controller::advance`]: the states are then initialised from
     /// that sample (TDs and ESOs at the measurement).
     pub started: bool,
@@ -445,6 +470,7 @@ impl Controller {
         Self {
             params,
             channels: [ChannelState::default(); 6],
+            rotor: [0.0; 4],
             started: false,
         }
     }
@@ -452,6 +478,7 @@ impl Controller {
     /// Back to the state before the first sample (parameters kept).
     pub fn reset(&mut self) {
         self.channels = [ChannelState::default(); 6];
+        self.rotor = [0.0; 4];
         self.started = false;
     }
 
@@ -527,34 +554,52 @@ impl Controller {
         let ul = limit_force(u, &p.limits);
         let psi_d = ch[5].td.value();
         let (f, phi_d, theta_d) = invert(ul, psi_d);
-        o.thrust = f;
         o.phi_d = phi_d;
         o.theta_d = theta_d;
-        let realised = thrust_force(f, y.att[0], y.att[1], y.att[2]);
         for i in 0..3 {
-            o.applied[i] = realised[i];
-            o.saturation[i] = ul[i] - u[i];
             o.target[i] = r.pos[i];
         }
-        o.applied[2] -= g_ff;
         o.target[3] = phi_d;
         o.target[4] = theta_d;
         o.target[5] = r.psi;
         // Attitude channels → torques.
+        let mut tau_cmd = [0.0; 3];
         for (i, c) in ch.iter().enumerate().skip(3) {
             let (ui, s, e) = self.law(c, i, y, &o.eso[i]);
             let lim = p.limits.torque_max[i - 3];
-            let tau = ui.clamp(-lim, lim);
-            o.tau[i - 3] = tau;
-            o.applied[i] = tau;
-            o.saturation[i] = tau - ui;
+            tau_cmd[i - 3] = ui.clamp(-lim, lim);
+            o.saturation[i] = -ui; // + what is delivered, below
             o.s[i] = s;
             o.e[i] = e;
         }
-        o.omega = p.mixer.speeds(
-            &Vector4::new(o.thrust, o.tau[0], o.tau[1], o.tau[2]),
-            p.omega_max,
-        );
+        let request = Vector4::new(f, tau_cmd[0], tau_cmd[1], tau_cmd[2]);
+        // What the actuators deliver at this sample: the request (ideal actuators), or what
+        // rotors inside their range give, from the estimated rotor speeds when they lag.
+        let delivered = if p.allocation {
+            let a = p.mixer.allocate(&request, p.omega_min, p.omega_max);
+            o.omega = a.omega;
+            o.thrust = a.delivered[0];
+            o.tau = [a.delivered[1], a.delivered[2], a.delivered[3]];
+            if p.motor_tau > 0.0 && self.started {
+                p.mixer.forces(&Vector4::from(self.rotor.map(|w| w * w)))
+            } else {
+                a.delivered
+            }
+        } else {
+            o.omega = p.mixer.speeds(&request, p.omega_max);
+            o.thrust = f;
+            o.tau = tau_cmd;
+            request
+        };
+        let realised = thrust_force(delivered[0], y.att[0], y.att[1], y.att[2]);
+        let shortfall = if f > 0.0 { delivered[0] / f } else { 1.0 };
+        for i in 0..3 {
+            o.applied[i] = realised[i];
+            o.saturation[i] = ul[i] * shortfall - u[i];
+            o.applied[3 + i] = delivered[1 + i];
+            o.saturation[3 + i] += delivered[1 + i];
+        }
+        o.applied[2] -= g_ff;
         o
     }
 
@@ -563,9 +608,17 @@ impl Controller {
     pub fn advance(&mut self, r: &Reference, y: &Measurement, o: &Output, h: f64) {
         if !self.started {
             self.channels = self.initial_channels(r, y);
+            self.rotor = o.omega;
             self.started = true;
         }
         let p = &self.params;
+        if p.allocation && p.motor_tau > 0.0 {
+            // Exact first-order lag over the step, the command held: ϖ → ϖc + (ϖ − ϖc)e^(−h/τ).
+            let decay = libm::exp(-h / p.motor_tau);
+            for (w, c) in self.rotor.iter_mut().zip(o.omega) {
+                *w = c + (*w - c) * decay;
+            }
+        }
         for (i, c) in self.channels.iter_mut().enumerate() {
             let cp = &p.channels[i];
             c.td.step(o.target[i], &cp.td, h);
@@ -676,5 +729,111 @@ mod tests {
         assert_eq!((o.phi_d, o.theta_d), (0.0, 0.0));
         let w = (2.0 * 9.81 / (4.0 * 8e-6f64)).sqrt();
         assert!(o.omega.iter().all(|v| (v - w).abs() < 1e-9));
+    }
+}
+
+#[cfg(test)]
+mod allocation_tests {
+    use super::*;
+    use crate::mixer::Mixer;
+
+    /// A 0.68 kg vehicle with rotors in [0, 838] rad/s (thrust ≤ 24 N, roll torque ≤ 1.44 N·m).
+    fn small() -> ControllerParams {
+        let mut p = ControllerParams {
+            mass: 0.68,
+            allocation: true,
+            omega_max: 838.0,
+            mixer: Mixer {
+                l: 0.17,
+                c_t: 8.54858e-6,
+                c_m: 1.36777e-7,
+            },
+            ..Default::default()
+        };
+        p.limits.thrust_max = 24.0;
+        for c in &mut p.channels[3..] {
+            c.eso.b0 = 140.0;
+        }
+        p
+    }
+
+    #[test]
+    fn outputs_are_what_the_allocated_rotors_deliver_and_the_esos_see_it() {
+        let mut c = Controller::new(small());
+        // A far reference: the laws ask for more than the rotors can give.
+        let r = Reference {
+            pos: [5.0, -5.0, 10.0],
+            psi: 2.0,
+        };
+        let y = Measurement::default();
+        let mut o = c.output(&r, &y);
+        for _ in 0..200 {
+            c.advance(&r, &y, &o, 1e-3);
+            o = c.output(&r, &y);
+            assert!(
+                o.omega.iter().all(|w| (0.0..=838.0).contains(w)),
+                "{:?}",
+                o.omega
+            );
+            let w2 = Vector4::from(o.omega.map(|w| w * w));
+            let delivered = c.params.mixer.forces(&w2);
+            let out = [o.thrust, o.tau[0], o.tau[1], o.tau[2]];
+            for (a, b) in out.iter().zip(delivered.iter()) {
+                assert!(
+                    (a - b).abs() <= 1e-9 * b.abs().max(1.0),
+                    "{out:?} vs {delivered:?}"
+                );
+            }
+            // The attitude ESOs are fed the delivered torques (no motor lag here).
+            assert_eq!([o.applied[3], o.applied[4], o.applied[5]], o.tau);
+        }
+        // Saturated: the yaw request (last priority) was cut.
+        assert!(o.saturation[5] != 0.0);
+    }
+
+    #[test]
+    fn with_motor_lag_the_rotor_estimate_follows_the_command_exactly() {
+        let mut p = small();
+        p.motor_tau = 0.02;
+        let mut c = Controller::new(p);
+        let r = Reference {
+            pos: [0.0, 0.0, 1.0],
+            psi: 0.0,
+        };
+        let y = Measurement::default();
+        let o = c.output(&r, &y);
+        c.advance(&r, &y, &o, 1e-3);
+        let w0 = c.rotor;
+        let o = c.output(&r, &y);
+        c.advance(&r, &y, &o, 1e-3);
+        // ϖ1 = ϖc + (ϖ0 − ϖc)·e^(−h/τ) with h/τ = 0.05.
+        let k = (-0.05f64).exp();
+        for i in 0..4 {
+            let expected = o.omega[i] + (w0[i] - o.omega[i]) * k;
+            assert!((c.rotor[i] - expected).abs() < 1e-9);
+        }
+    }
+
+    #[test]
+    fn allocation_off_keeps_the_ideal_actuators() {
+        let mut p = small();
+        p.allocation = false;
+        for ch in &mut p.channels[3..] {
+            ch.eso.b0 = 0.8; // the paper's vehicle: large torques
+        }
+        let mut c = Controller::new(p);
+        let r = Reference {
+            pos: [5.0, -5.0, 10.0],
+            psi: 2.0,
+        };
+        let y = Measurement::default();
+        let mut peak: f64 = 0.0;
+        for _ in 0..300 {
+            let o = c.output(&r, &y);
+            peak = o.tau.iter().fold(peak, |a, t| a.max(t.abs()));
+            c.advance(&r, &y, &o, 1e-3);
+        }
+        // The laws' torques go out unclipped (beyond the 1.44 N·m the rotors could give).
+        assert!(peak > 2.0, "{peak}");
     }
 }
