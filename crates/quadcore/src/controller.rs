@@ -808,9 +808,8 @@ mod allocation_tests {
         c.advance(&r, &y, &o, 1e-3);
         // ϖ1 = ϖc + (ϖ0 − ϖc)·e^(−h/τ) with h/τ = 0.05.
         let k = (-0.05f64).exp();
-        for i in 0..4 {
-            let expected = o.omega[i] + (w0[i] - o.omega[i]) * k;
-            assert!((c.rotor[i] - expected).abs() < 1e-9);
+        for ((w, w0), wc) in c.rotor.iter().zip(w0).zip(o.omega) {
+            assert!((w - (wc + (w0 - wc) * k)).abs() < 1e-9);
         }
     }
 

@@ -145,9 +145,9 @@ impl Mixer {
         let z = z0.clamp(z_lo.min(0.0), z_hi.max(0.0));
         let mut w = Vector4::zeros();
         let mut omega = [0.0; 4];
-        for i in 0..4 {
-            w[i] = (t + r[i] + YAW[i] * z).clamp(lo, hi);
-            omega[i] = libm::sqrt(w[i]);
+        for (((wi, oi), ri), s) in w.iter_mut().zip(&mut omega).zip(r).zip(YAW) {
+            *wi = (t + ri + s * z).clamp(lo, hi);
+            *oi = libm::sqrt(*wi);
         }
         Allocation {
             omega,
