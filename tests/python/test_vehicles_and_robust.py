@@ -1,0 +1,122 @@
+"""Vehicle presets (SPEC §10), the rotor-speed closed loop on each, and the Monte Carlo."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from quadfmu.errors import ParameterError
+from quadfmu.fmu import controller_variables
+from quadfmu.metrics import compute_metrics
+from quadfmu.robust import PairSpec, draw, monte_carlo, summarise
+from quadfmu.simulation import RunConfig, run
+from quadfmu.sweep import DaskRunner, SerialRunner
+from quadfmu.vehicles import available, load_vehicle
+
+
+@pytest.fixture(scope="module")
+def tables(fmu_dir: Path):
+    return (controller_variables(fmu_dir / "QuadrotorPlant.fmu"),
+            controller_variables(fmu_dir / "QuadrotorController.fmu"))
+
+
+def test_every_committed_preset_loads_and_cites_its_source(tables):
+    assert {"paper", "hummingbird"} <= set(available())
+    for name in available():
+        v = load_vehicle(name, *tables)
+        assert len(v.source) > 40
+        assert dict(v.plant)["m"] > 0
+
+
+def _write(tmp_path: Path, doc: dict) -> str:
+    path = tmp_path / "v.json"
+    path.write_text(json.dumps(doc))
+    return str(path)
+
+
+def test_bad_presets_are_refused_before_any_run(tables, tmp_path):
+    good = json.loads(Path(load_vehicle("hummingbird", *tables).path).read_text())
+    bad = dict(good, plant={**good["plant"], "Ixx": 1.0})
+    with pytest.raises(ParameterError, match="unknown plant variable 'Ixx'"):
+        load_vehicle(_write(tmp_path, bad), *tables)
+    bad = dict(good, controller={**good["controller"], "x.k9": 1.0})
+    with pytest.raises(ParameterError, match="unknown controller variable 'x.k9'"):
+        load_vehicle(_write(tmp_path, bad), *tables)
+    bad = dict(good, plant={**good["plant"], "Iy": 0.0})
+    with pytest.raises(ParameterError, match="physically impossible vehicle: plant Iy = 0.0"):
+        load_vehicle(_write(tmp_path, bad), *tables)
+    # 4·C_T·300² = 3.077 N against 0.68·9.81 = 6.671 N: 0.461.
+    bad = dict(good, plant={**good["plant"], "omega_max": 300.0})
+    with pytest.raises(ParameterError, match=r"thrust-to-weight .* = 0.461 < 1"):
+        load_vehicle(_write(tmp_path, bad), *tables)
+    bad = {k: v for k, v in good.items() if k != "source"}
+    with pytest.raises(ParameterError, match="needs a \"source\""):
+        load_vehicle(_write(tmp_path, bad), *tables)
+
+
+def test_cli_reports_a_bad_preset_in_one_line(fmu_dir, tmp_path):
+    path = _write(tmp_path, {"source": "test", "plant": {"m": -1.0}, "controller": {}})
+    r = subprocess.run([sys.executable, "-m", "quadfmu", "run", "--vehicle", path, "--stop", "1",
+                        "--fmu-dir", str(fmu_dir), "--no-plots", "--no-csv"],
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 2 and "Traceback" not in r.stderr
+    assert "physically impossible vehicle: plant m = -1.0 must be > 0" in r.stderr
+
+
+@pytest.mark.parametrize("controller", [1, 2, 3, 4])
+def test_rotor_mode_closed_loop_on_the_real_vehicle_stays_bounded(fmu_dir, tables, controller):
+    """The Hummingbird in rotor-speed mode, allocation on: 12 s of the helix stay bounded and
+    the rotors inside [0, 838] rad/s."""
+    v = load_vehicle("hummingbird", *tables)
+    r = run(RunConfig(fmu_dir=fmu_dir, controller=controller, stop=12.0, params=v.assignments()))
+    m = compute_metrics(r)
+    assert m["finite"]
+    assert max(m["max_abs_error"].values()) < 6.0
+    rotors = r.cols(tuple(f"plant.rotor_{i}" for i in range(1, 5)))
+    assert rotors.min() >= 0.0 and rotors.max() <= 838.0 + 1e-9
+    commands = r.cols(tuple(f"omega_{i}" for i in range(1, 5)))
+    assert commands.min() >= 0.0 and commands.max() <= 838.0 + 1e-9
+
+
+def test_paper_preset_in_force_torque_mode_matches_the_defaults(fmu_dir, tables):
+    v = load_vehicle("paper", *tables)
+    a = run(RunConfig(fmu_dir=fmu_dir, controller=3, stop=1.0, params=v.assignments()))
+    b = run(RunConfig(fmu_dir=fmu_dir, controller=3, stop=1.0))
+    assert np.array_equal(a.data, b.data)
+
+
+def test_monte_carlo_draws_depend_on_seed_and_index_only():
+    nominal = {"m": 1.0, "Ix": 1.0, "Iy": 1.0, "Iz": 1.0, **{f"k{i}": 1.0 for i in range(1, 7)}}
+    a, b = draw(3, 7, nominal), draw(3, 7, nominal)
+    assert a == b and draw(3, 8, nominal) != a and draw(4, 7, nominal) != a
+    for k in ("m", "Ix", "Iy", "Iz"):
+        assert 0.7 <= a["plant"][k] <= 1.3
+    for i in range(1, 7):
+        assert 0.5 <= a["plant"][f"k{i}"] <= 2.0
+
+
+def test_monte_carlo_reproduces_its_numbers_on_one_and_two_workers(fmu_dir, tables):
+    v = load_vehicle("hummingbird", *tables)
+    spec = PairSpec((fmu_dir / "QuadrotorController.fmu").read_bytes(),
+                    (fmu_dir / "QuadrotorPlant.fmu").read_bytes(), 3, "paper", v.assignments(),
+                    stop=1.0)
+    nominal = {k: float(dict(v.plant)[k]) for k in ("m", "Ix", "Iy", "Iz", "k1", "k2", "k3",
+                                                      "k4", "k5", "k6")}
+    serial = SerialRunner(spec)
+    try:
+        one = monte_carlo(serial, "pdeso", 5, 4, nominal)
+    finally:
+        serial.close()
+    dask = DaskRunner(spec, workers=2)
+    try:
+        two = monte_carlo(dask, "pdeso", 5, 4, nominal)
+    finally:
+        dask.close()
+    assert [r["metrics"] for r in one] == [r["metrics"] for r in two]
+    s = summarise(one)
+    assert s["runs"] == 4 and s["failures"] == len(s["failed_runs"])
