@@ -120,7 +120,7 @@ class DaskRunner:
                                  f"within {CONNECT_TIMEOUT}: {err}") from None
         else:
             self.cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                                        dashboard_address=None, silence_logs=logging.ERROR)
+                                        dashboard_address=":0", silence_logs=logging.ERROR)
             self.client = Client(self.cluster)
         self.client.register_plugin(_EvaluatorPlugin(spec), name=PLUGIN_NAME)
         n = len(self.client.scheduler_info(n_workers=-1).get("workers", {}))
