@@ -177,6 +177,9 @@ def build_parser() -> argparse.ArgumentParser:
                         help="continue the evaluation log of an interrupted run")
     tune_p.add_argument("--stop", type=float, default=None,
                         help="horizon [s] (default: the scenario's, 40; shorter only for tests)")
+    tune_p.add_argument("--vehicle", default=None, metavar="NAME",
+                        help="tune for a vehicle preset vehicles/NAME.json (writes "
+                             "tuning/NAME/<controller>.json)")
     tune_p.add_argument("--fmu-dir", type=Path, default=None,
                         help="directory with the FMUs (default: target/fmu under the repository "
                              "root)")
