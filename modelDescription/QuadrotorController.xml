@@ -232,394 +232,397 @@
     <ScalarVariable name="gravity_ff" valueReference="55" description="feed m*g forward in u_z (the z ESO then estimates the disturbance without gravity)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="td_start_at_measurement" valueReference="56" description="start every TD at the first measurement (true) or at the first reference (false)" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
-    </ScalarVariable>
-    <ScalarVariable name="mass" valueReference="57" description="nominal mass for the gravity feed-forward" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="kg" start="2"/>
-    </ScalarVariable>
-    <ScalarVariable name="g" valueReference="58" description="gravity for the feed-forward" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m/s2" start="9.81"/>
-    </ScalarVariable>
-    <ScalarVariable name="limits.thrust_min" valueReference="59" description="lowest thrust command (&gt; 0)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N" start="2"/>
-    </ScalarVariable>
-    <ScalarVariable name="limits.thrust_max" valueReference="60" description="highest thrust command" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N" start="40"/>
-    </ScalarVariable>
-    <ScalarVariable name="limits.tilt_max" valueReference="61" description="largest commanded tilt of the thrust vector, in (0, pi/2)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="rad" start="0.6108652381980153"/>
-    </ScalarVariable>
-    <ScalarVariable name="limits.torque_max_x" valueReference="62" description="roll torque limit" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m" start="1000"/>
-    </ScalarVariable>
-    <ScalarVariable name="limits.torque_max_y" valueReference="63" description="pitch torque limit" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m" start="1000"/>
-    </ScalarVariable>
-    <ScalarVariable name="limits.torque_max_z" valueReference="64" description="yaw torque limit" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m" start="1000"/>
-    </ScalarVariable>
-    <ScalarVariable name="l" valueReference="65" description="arm length of the mixer" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" start="0.25"/>
-    </ScalarVariable>
-    <ScalarVariable name="C_T" valueReference="66" description="rotor thrust coefficient of the mixer" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.s2" start="0.000008"/>
-    </ScalarVariable>
-    <ScalarVariable name="C_M" valueReference="67" description="rotor drag-torque coefficient of the mixer" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m.s2" start="0.0000005"/>
-    </ScalarVariable>
-    <ScalarVariable name="omega_max" valueReference="68" description="rotor speed limit of the mixer outputs" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="rad/s" start="1500"/>
-    </ScalarVariable>
-    <ScalarVariable name="omega_min" valueReference="69" description="lowest rotor speed, used by the allocation" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="rad/s" start="0"/>
-    </ScalarVariable>
-    <ScalarVariable name="allocation" valueReference="70" description="saturation-aware allocation: thrust and torques become what rotors in [omega_min, omega_max] deliver (roll/pitch first, then thrust, yaw last), and the ESOs see that; off: ideal actuators (the paper)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="invert_at_measured_yaw" valueReference="56" description="invert the virtual force at the measured yaw (true) or at the yaw TD&apos;s reference (false, SPEC)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="motor_tau" valueReference="71" description="motor time constant the allocation assumes (0: none); the ESOs then see what the estimated rotor speeds deliver" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="td_start_at_measurement" valueReference="57" description="start every TD at the first measurement (true) or at the first reference (false)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="mass" valueReference="58" description="nominal mass for the gravity feed-forward" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="kg" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="g" valueReference="59" description="gravity for the feed-forward" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m/s2" start="9.81"/>
+    </ScalarVariable>
+    <ScalarVariable name="limits.thrust_min" valueReference="60" description="lowest thrust command (&gt; 0)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="limits.thrust_max" valueReference="61" description="highest thrust command" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="40"/>
+    </ScalarVariable>
+    <ScalarVariable name="limits.tilt_max" valueReference="62" description="largest commanded tilt of the thrust vector, in (0, pi/2)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" start="0.6108652381980153"/>
+    </ScalarVariable>
+    <ScalarVariable name="limits.torque_max_x" valueReference="63" description="roll torque limit" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.m" start="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="limits.torque_max_y" valueReference="64" description="pitch torque limit" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.m" start="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="limits.torque_max_z" valueReference="65" description="yaw torque limit" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.m" start="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="l" valueReference="66" description="arm length of the mixer" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="C_T" valueReference="67" description="rotor thrust coefficient of the mixer" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.s2" start="0.000008"/>
+    </ScalarVariable>
+    <ScalarVariable name="C_M" valueReference="68" description="rotor drag-torque coefficient of the mixer" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.m.s2" start="0.0000005"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_max" valueReference="69" description="rotor speed limit of the mixer outputs" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s" start="1500"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_min" valueReference="70" description="lowest rotor speed, used by the allocation" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="allocation" valueReference="71" description="saturation-aware allocation: thrust and torques become what rotors in [omega_min, omega_max] deliver (roll/pitch first, then thrust, yaw last), and the ESOs see that; off: ideal actuators (the paper)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor_tau" valueReference="72" description="motor time constant the allocation assumes (0: none); the ESOs then see what the estimated rotor speeds deliver" causality="parameter" variability="tunable" initial="exact">
       <Real unit="s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="x.alpha" valueReference="72" description="NFTSMC alpha &gt; 0: weight of sig(e, m/n) in the surface S" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="x.alpha" valueReference="73" description="NFTSMC alpha &gt; 0: weight of sig(e, m/n) in the surface S" causality="parameter" variability="tunable" initial="exact">
       <Real start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="x.beta" valueReference="73" description="NFTSMC beta &gt; 0: weight of sig(de/dt, p/q) in the surface S" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="x.beta" valueReference="74" description="NFTSMC beta &gt; 0: weight of sig(de/dt, p/q) in the surface S" causality="parameter" variability="tunable" initial="exact">
       <Real start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="x.m" valueReference="74" description="NFTSMC exponent numerator m (positive odd), m/n &gt;= p/q" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="x.m" valueReference="75" description="NFTSMC exponent numerator m (positive odd), m/n &gt;= p/q" causality="parameter" variability="tunable" initial="exact">
       <Integer start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="x.n" valueReference="75" description="NFTSMC exponent denominator n (positive odd)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="x.n" valueReference="76" description="NFTSMC exponent denominator n (positive odd)" causality="parameter" variability="tunable" initial="exact">
       <Integer start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="x.p" valueReference="76" description="NFTSMC exponent numerator p (positive odd), 1 &lt; p/q &lt; 2" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="x.p" valueReference="77" description="NFTSMC exponent numerator p (positive odd), 1 &lt; p/q &lt; 2" causality="parameter" variability="tunable" initial="exact">
       <Integer start="7"/>
     </ScalarVariable>
-    <ScalarVariable name="x.q" valueReference="77" description="NFTSMC exponent denominator q (positive odd)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="x.q" valueReference="78" description="NFTSMC exponent denominator q (positive odd)" causality="parameter" variability="tunable" initial="exact">
       <Integer start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="x.k1" valueReference="78" description="NFTSMC linear reaching gain k1 &gt; 0" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="x.k1" valueReference="79" description="NFTSMC linear reaching gain k1 &gt; 0" causality="parameter" variability="tunable" initial="exact">
       <Real start="0.2"/>
     </ScalarVariable>
-    <ScalarVariable name="x.k2" valueReference="79" description="NFTSMC switching gain k2 &gt; 0 (through sat(S, delta))" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="x.k2" valueReference="80" description="NFTSMC switching gain k2 &gt; 0 (through sat(S, delta))" causality="parameter" variability="tunable" initial="exact">
       <Real start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="x.delta" valueReference="80" description="boundary-layer thickness delta &gt; 0 of sat(S, delta)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="x.delta" valueReference="81" description="boundary-layer thickness delta &gt; 0 of sat(S, delta)" causality="parameter" variability="tunable" initial="exact">
       <Real start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="x.omega_o" valueReference="81" description="ESO bandwidth omega_o &gt; 0 (all observer poles at -omega_o)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="x.omega_o" valueReference="82" description="ESO bandwidth omega_o &gt; 0 (all observer poles at -omega_o)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s" start="25"/>
     </ScalarVariable>
-    <ScalarVariable name="x.b0" valueReference="82" description="nominal input gain b0 &gt; 0 (1/m or 1/I) of the ESO and the laws" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="x.b0" valueReference="83" description="nominal input gain b0 &gt; 0 (1/m or 1/I) of the ESO and the laws" causality="parameter" variability="tunable" initial="exact">
       <Real start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="x.td.r1" valueReference="83" description="TD speed factor r1 &gt; 0 (bound on the smoothed reference&apos;s acceleration)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="x.td.r1" valueReference="84" description="TD speed factor r1 &gt; 0 (bound on the smoothed reference&apos;s acceleration)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s2" start="30"/>
     </ScalarVariable>
-    <ScalarVariable name="x.td.r2" valueReference="84" description="second TD speed factor r2 &gt; 0 (bound on its jerk)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="x.td.r2" valueReference="85" description="second TD speed factor r2 &gt; 0 (bound on its jerk)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s3" start="300"/>
     </ScalarVariable>
-    <ScalarVariable name="x.td.h0" valueReference="85" description="TD filter factor h0 &gt; 0 (max(h0, h) is used)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="x.td.h0" valueReference="86" description="TD filter factor h0 &gt; 0 (max(h0, h) is used)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="s" start="0.002"/>
     </ScalarVariable>
-    <ScalarVariable name="x.omega_c" valueReference="86" description="PD+ESO controller bandwidth omega_c &gt; 0 (kp = omega_c^2, kd = 2 omega_c)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="x.omega_c" valueReference="87" description="PD+ESO controller bandwidth omega_c &gt; 0 (kp = omega_c^2, kd = 2 omega_c)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s" start="4"/>
     </ScalarVariable>
-    <ScalarVariable name="x.pid.kp" valueReference="87" description="PID-PID proportional gain kp &gt;= 0 (acceleration units)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="x.pid.kp" valueReference="88" description="PID-PID proportional gain kp &gt;= 0 (acceleration units)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s2" start="27"/>
     </ScalarVariable>
-    <ScalarVariable name="x.pid.ki" valueReference="88" description="PID-PID integral gain ki &gt;= 0" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="x.pid.ki" valueReference="89" description="PID-PID integral gain ki &gt;= 0" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s3" start="27"/>
     </ScalarVariable>
-    <ScalarVariable name="x.pid.kd" valueReference="89" description="PID-PID derivative gain kd &gt;= 0 (on the measured rate)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="x.pid.kd" valueReference="90" description="PID-PID derivative gain kd &gt;= 0 (on the measured rate)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s" start="9"/>
     </ScalarVariable>
-    <ScalarVariable name="x.pid.i_limit" valueReference="90" description="PID-PID anti-windup clamp on ki*integral(e) &gt; 0" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="x.pid.i_limit" valueReference="91" description="PID-PID anti-windup clamp on ki*integral(e) &gt; 0" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s2" start="4"/>
     </ScalarVariable>
-    <ScalarVariable name="y.alpha" valueReference="91" description="NFTSMC alpha &gt; 0: weight of sig(e, m/n) in the surface S" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="y.alpha" valueReference="92" description="NFTSMC alpha &gt; 0: weight of sig(e, m/n) in the surface S" causality="parameter" variability="tunable" initial="exact">
       <Real start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="y.beta" valueReference="92" description="NFTSMC beta &gt; 0: weight of sig(de/dt, p/q) in the surface S" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="y.beta" valueReference="93" description="NFTSMC beta &gt; 0: weight of sig(de/dt, p/q) in the surface S" causality="parameter" variability="tunable" initial="exact">
       <Real start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="y.m" valueReference="93" description="NFTSMC exponent numerator m (positive odd), m/n &gt;= p/q" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="y.m" valueReference="94" description="NFTSMC exponent numerator m (positive odd), m/n &gt;= p/q" causality="parameter" variability="tunable" initial="exact">
       <Integer start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="y.n" valueReference="94" description="NFTSMC exponent denominator n (positive odd)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="y.n" valueReference="95" description="NFTSMC exponent denominator n (positive odd)" causality="parameter" variability="tunable" initial="exact">
       <Integer start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="y.p" valueReference="95" description="NFTSMC exponent numerator p (positive odd), 1 &lt; p/q &lt; 2" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="y.p" valueReference="96" description="NFTSMC exponent numerator p (positive odd), 1 &lt; p/q &lt; 2" causality="parameter" variability="tunable" initial="exact">
       <Integer start="7"/>
     </ScalarVariable>
-    <ScalarVariable name="y.q" valueReference="96" description="NFTSMC exponent denominator q (positive odd)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="y.q" valueReference="97" description="NFTSMC exponent denominator q (positive odd)" causality="parameter" variability="tunable" initial="exact">
       <Integer start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="y.k1" valueReference="97" description="NFTSMC linear reaching gain k1 &gt; 0" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="y.k1" valueReference="98" description="NFTSMC linear reaching gain k1 &gt; 0" causality="parameter" variability="tunable" initial="exact">
       <Real start="0.4"/>
     </ScalarVariable>
-    <ScalarVariable name="y.k2" valueReference="98" description="NFTSMC switching gain k2 &gt; 0 (through sat(S, delta))" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="y.k2" valueReference="99" description="NFTSMC switching gain k2 &gt; 0 (through sat(S, delta))" causality="parameter" variability="tunable" initial="exact">
       <Real start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="y.delta" valueReference="99" description="boundary-layer thickness delta &gt; 0 of sat(S, delta)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="y.delta" valueReference="100" description="boundary-layer thickness delta &gt; 0 of sat(S, delta)" causality="parameter" variability="tunable" initial="exact">
       <Real start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="y.omega_o" valueReference="100" description="ESO bandwidth omega_o &gt; 0 (all observer poles at -omega_o)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="y.omega_o" valueReference="101" description="ESO bandwidth omega_o &gt; 0 (all observer poles at -omega_o)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s" start="25"/>
     </ScalarVariable>
-    <ScalarVariable name="y.b0" valueReference="101" description="nominal input gain b0 &gt; 0 (1/m or 1/I) of the ESO and the laws" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="y.b0" valueReference="102" description="nominal input gain b0 &gt; 0 (1/m or 1/I) of the ESO and the laws" causality="parameter" variability="tunable" initial="exact">
       <Real start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="y.td.r1" valueReference="102" description="TD speed factor r1 &gt; 0 (bound on the smoothed reference&apos;s acceleration)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="y.td.r1" valueReference="103" description="TD speed factor r1 &gt; 0 (bound on the smoothed reference&apos;s acceleration)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s2" start="30"/>
     </ScalarVariable>
-    <ScalarVariable name="y.td.r2" valueReference="103" description="second TD speed factor r2 &gt; 0 (bound on its jerk)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="y.td.r2" valueReference="104" description="second TD speed factor r2 &gt; 0 (bound on its jerk)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s3" start="300"/>
     </ScalarVariable>
-    <ScalarVariable name="y.td.h0" valueReference="104" description="TD filter factor h0 &gt; 0 (max(h0, h) is used)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="y.td.h0" valueReference="105" description="TD filter factor h0 &gt; 0 (max(h0, h) is used)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="s" start="0.002"/>
     </ScalarVariable>
-    <ScalarVariable name="y.omega_c" valueReference="105" description="PD+ESO controller bandwidth omega_c &gt; 0 (kp = omega_c^2, kd = 2 omega_c)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="y.omega_c" valueReference="106" description="PD+ESO controller bandwidth omega_c &gt; 0 (kp = omega_c^2, kd = 2 omega_c)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s" start="4"/>
     </ScalarVariable>
-    <ScalarVariable name="y.pid.kp" valueReference="106" description="PID-PID proportional gain kp &gt;= 0 (acceleration units)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="y.pid.kp" valueReference="107" description="PID-PID proportional gain kp &gt;= 0 (acceleration units)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s2" start="27"/>
     </ScalarVariable>
-    <ScalarVariable name="y.pid.ki" valueReference="107" description="PID-PID integral gain ki &gt;= 0" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="y.pid.ki" valueReference="108" description="PID-PID integral gain ki &gt;= 0" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s3" start="27"/>
     </ScalarVariable>
-    <ScalarVariable name="y.pid.kd" valueReference="108" description="PID-PID derivative gain kd &gt;= 0 (on the measured rate)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="y.pid.kd" valueReference="109" description="PID-PID derivative gain kd &gt;= 0 (on the measured rate)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s" start="9"/>
     </ScalarVariable>
-    <ScalarVariable name="y.pid.i_limit" valueReference="109" description="PID-PID anti-windup clamp on ki*integral(e) &gt; 0" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="y.pid.i_limit" valueReference="110" description="PID-PID anti-windup clamp on ki*integral(e) &gt; 0" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s2" start="4"/>
     </ScalarVariable>
-    <ScalarVariable name="z.alpha" valueReference="110" description="NFTSMC alpha &gt; 0: weight of sig(e, m/n) in the surface S" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="z.alpha" valueReference="111" description="NFTSMC alpha &gt; 0: weight of sig(e, m/n) in the surface S" causality="parameter" variability="tunable" initial="exact">
       <Real start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="z.beta" valueReference="111" description="NFTSMC beta &gt; 0: weight of sig(de/dt, p/q) in the surface S" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="z.beta" valueReference="112" description="NFTSMC beta &gt; 0: weight of sig(de/dt, p/q) in the surface S" causality="parameter" variability="tunable" initial="exact">
       <Real start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="z.m" valueReference="112" description="NFTSMC exponent numerator m (positive odd), m/n &gt;= p/q" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="z.m" valueReference="113" description="NFTSMC exponent numerator m (positive odd), m/n &gt;= p/q" causality="parameter" variability="tunable" initial="exact">
       <Integer start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="z.n" valueReference="113" description="NFTSMC exponent denominator n (positive odd)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="z.n" valueReference="114" description="NFTSMC exponent denominator n (positive odd)" causality="parameter" variability="tunable" initial="exact">
       <Integer start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="z.p" valueReference="114" description="NFTSMC exponent numerator p (positive odd), 1 &lt; p/q &lt; 2" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="z.p" valueReference="115" description="NFTSMC exponent numerator p (positive odd), 1 &lt; p/q &lt; 2" causality="parameter" variability="tunable" initial="exact">
       <Integer start="7"/>
     </ScalarVariable>
-    <ScalarVariable name="z.q" valueReference="115" description="NFTSMC exponent denominator q (positive odd)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="z.q" valueReference="116" description="NFTSMC exponent denominator q (positive odd)" causality="parameter" variability="tunable" initial="exact">
       <Integer start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="z.k1" valueReference="116" description="NFTSMC linear reaching gain k1 &gt; 0" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="z.k1" valueReference="117" description="NFTSMC linear reaching gain k1 &gt; 0" causality="parameter" variability="tunable" initial="exact">
       <Real start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="z.k2" valueReference="117" description="NFTSMC switching gain k2 &gt; 0 (through sat(S, delta))" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="z.k2" valueReference="118" description="NFTSMC switching gain k2 &gt; 0 (through sat(S, delta))" causality="parameter" variability="tunable" initial="exact">
       <Real start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="z.delta" valueReference="118" description="boundary-layer thickness delta &gt; 0 of sat(S, delta)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="z.delta" valueReference="119" description="boundary-layer thickness delta &gt; 0 of sat(S, delta)" causality="parameter" variability="tunable" initial="exact">
       <Real start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="z.omega_o" valueReference="119" description="ESO bandwidth omega_o &gt; 0 (all observer poles at -omega_o)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="z.omega_o" valueReference="120" description="ESO bandwidth omega_o &gt; 0 (all observer poles at -omega_o)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s" start="25"/>
     </ScalarVariable>
-    <ScalarVariable name="z.b0" valueReference="120" description="nominal input gain b0 &gt; 0 (1/m or 1/I) of the ESO and the laws" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="z.b0" valueReference="121" description="nominal input gain b0 &gt; 0 (1/m or 1/I) of the ESO and the laws" causality="parameter" variability="tunable" initial="exact">
       <Real start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="z.td.r1" valueReference="121" description="TD speed factor r1 &gt; 0 (bound on the smoothed reference&apos;s acceleration)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="z.td.r1" valueReference="122" description="TD speed factor r1 &gt; 0 (bound on the smoothed reference&apos;s acceleration)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s2" start="30"/>
     </ScalarVariable>
-    <ScalarVariable name="z.td.r2" valueReference="122" description="second TD speed factor r2 &gt; 0 (bound on its jerk)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="z.td.r2" valueReference="123" description="second TD speed factor r2 &gt; 0 (bound on its jerk)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s3" start="300"/>
     </ScalarVariable>
-    <ScalarVariable name="z.td.h0" valueReference="123" description="TD filter factor h0 &gt; 0 (max(h0, h) is used)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="z.td.h0" valueReference="124" description="TD filter factor h0 &gt; 0 (max(h0, h) is used)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="s" start="0.002"/>
     </ScalarVariable>
-    <ScalarVariable name="z.omega_c" valueReference="124" description="PD+ESO controller bandwidth omega_c &gt; 0 (kp = omega_c^2, kd = 2 omega_c)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="z.omega_c" valueReference="125" description="PD+ESO controller bandwidth omega_c &gt; 0 (kp = omega_c^2, kd = 2 omega_c)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s" start="4"/>
     </ScalarVariable>
-    <ScalarVariable name="z.pid.kp" valueReference="125" description="PID-PID proportional gain kp &gt;= 0 (acceleration units)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="z.pid.kp" valueReference="126" description="PID-PID proportional gain kp &gt;= 0 (acceleration units)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s2" start="27"/>
     </ScalarVariable>
-    <ScalarVariable name="z.pid.ki" valueReference="126" description="PID-PID integral gain ki &gt;= 0" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="z.pid.ki" valueReference="127" description="PID-PID integral gain ki &gt;= 0" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s3" start="27"/>
     </ScalarVariable>
-    <ScalarVariable name="z.pid.kd" valueReference="127" description="PID-PID derivative gain kd &gt;= 0 (on the measured rate)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="z.pid.kd" valueReference="128" description="PID-PID derivative gain kd &gt;= 0 (on the measured rate)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s" start="9"/>
     </ScalarVariable>
-    <ScalarVariable name="z.pid.i_limit" valueReference="128" description="PID-PID anti-windup clamp on ki*integral(e) &gt; 0" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="z.pid.i_limit" valueReference="129" description="PID-PID anti-windup clamp on ki*integral(e) &gt; 0" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s2" start="4"/>
     </ScalarVariable>
-    <ScalarVariable name="phi.alpha" valueReference="129" description="NFTSMC alpha &gt; 0: weight of sig(e, m/n) in the surface S" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="phi.alpha" valueReference="130" description="NFTSMC alpha &gt; 0: weight of sig(e, m/n) in the surface S" causality="parameter" variability="tunable" initial="exact">
       <Real start="0.07"/>
     </ScalarVariable>
-    <ScalarVariable name="phi.beta" valueReference="130" description="NFTSMC beta &gt; 0: weight of sig(de/dt, p/q) in the surface S" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="phi.beta" valueReference="131" description="NFTSMC beta &gt; 0: weight of sig(de/dt, p/q) in the surface S" causality="parameter" variability="tunable" initial="exact">
       <Real start="0.06"/>
     </ScalarVariable>
-    <ScalarVariable name="phi.m" valueReference="131" description="NFTSMC exponent numerator m (positive odd), m/n &gt;= p/q" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="phi.m" valueReference="132" description="NFTSMC exponent numerator m (positive odd), m/n &gt;= p/q" causality="parameter" variability="tunable" initial="exact">
       <Integer start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="phi.n" valueReference="132" description="NFTSMC exponent denominator n (positive odd)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="phi.n" valueReference="133" description="NFTSMC exponent denominator n (positive odd)" causality="parameter" variability="tunable" initial="exact">
       <Integer start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="phi.p" valueReference="133" description="NFTSMC exponent numerator p (positive odd), 1 &lt; p/q &lt; 2" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="phi.p" valueReference="134" description="NFTSMC exponent numerator p (positive odd), 1 &lt; p/q &lt; 2" causality="parameter" variability="tunable" initial="exact">
       <Integer start="7"/>
     </ScalarVariable>
-    <ScalarVariable name="phi.q" valueReference="134" description="NFTSMC exponent denominator q (positive odd)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="phi.q" valueReference="135" description="NFTSMC exponent denominator q (positive odd)" causality="parameter" variability="tunable" initial="exact">
       <Integer start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="phi.k1" valueReference="135" description="NFTSMC linear reaching gain k1 &gt; 0" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="phi.k1" valueReference="136" description="NFTSMC linear reaching gain k1 &gt; 0" causality="parameter" variability="tunable" initial="exact">
       <Real start="40"/>
     </ScalarVariable>
-    <ScalarVariable name="phi.k2" valueReference="136" description="NFTSMC switching gain k2 &gt; 0 (through sat(S, delta))" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="phi.k2" valueReference="137" description="NFTSMC switching gain k2 &gt; 0 (through sat(S, delta))" causality="parameter" variability="tunable" initial="exact">
       <Real start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="phi.delta" valueReference="137" description="boundary-layer thickness delta &gt; 0 of sat(S, delta)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="phi.delta" valueReference="138" description="boundary-layer thickness delta &gt; 0 of sat(S, delta)" causality="parameter" variability="tunable" initial="exact">
       <Real start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="phi.omega_o" valueReference="138" description="ESO bandwidth omega_o &gt; 0 (all observer poles at -omega_o)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="phi.omega_o" valueReference="139" description="ESO bandwidth omega_o &gt; 0 (all observer poles at -omega_o)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s" start="50"/>
     </ScalarVariable>
-    <ScalarVariable name="phi.b0" valueReference="139" description="nominal input gain b0 &gt; 0 (1/m or 1/I) of the ESO and the laws" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="phi.b0" valueReference="140" description="nominal input gain b0 &gt; 0 (1/m or 1/I) of the ESO and the laws" causality="parameter" variability="tunable" initial="exact">
       <Real start="0.8"/>
     </ScalarVariable>
-    <ScalarVariable name="phi.td.r1" valueReference="140" description="TD speed factor r1 &gt; 0 (bound on the smoothed reference&apos;s acceleration)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="phi.td.r1" valueReference="141" description="TD speed factor r1 &gt; 0 (bound on the smoothed reference&apos;s acceleration)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s2" start="200"/>
     </ScalarVariable>
-    <ScalarVariable name="phi.td.r2" valueReference="141" description="second TD speed factor r2 &gt; 0 (bound on its jerk)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="phi.td.r2" valueReference="142" description="second TD speed factor r2 &gt; 0 (bound on its jerk)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s3" start="2000"/>
     </ScalarVariable>
-    <ScalarVariable name="phi.td.h0" valueReference="142" description="TD filter factor h0 &gt; 0 (max(h0, h) is used)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="phi.td.h0" valueReference="143" description="TD filter factor h0 &gt; 0 (max(h0, h) is used)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="s" start="0.03"/>
     </ScalarVariable>
-    <ScalarVariable name="phi.omega_c" valueReference="143" description="PD+ESO controller bandwidth omega_c &gt; 0 (kp = omega_c^2, kd = 2 omega_c)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="phi.omega_c" valueReference="144" description="PD+ESO controller bandwidth omega_c &gt; 0 (kp = omega_c^2, kd = 2 omega_c)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s" start="20"/>
     </ScalarVariable>
-    <ScalarVariable name="phi.pid.kp" valueReference="144" description="PID-PID proportional gain kp &gt;= 0 (acceleration units)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="phi.pid.kp" valueReference="145" description="PID-PID proportional gain kp &gt;= 0 (acceleration units)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s2" start="192"/>
     </ScalarVariable>
-    <ScalarVariable name="phi.pid.ki" valueReference="145" description="PID-PID integral gain ki &gt;= 0" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="phi.pid.ki" valueReference="146" description="PID-PID integral gain ki &gt;= 0" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s3" start="512"/>
     </ScalarVariable>
-    <ScalarVariable name="phi.pid.kd" valueReference="146" description="PID-PID derivative gain kd &gt;= 0 (on the measured rate)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="phi.pid.kd" valueReference="147" description="PID-PID derivative gain kd &gt;= 0 (on the measured rate)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s" start="24"/>
     </ScalarVariable>
-    <ScalarVariable name="phi.pid.i_limit" valueReference="147" description="PID-PID anti-windup clamp on ki*integral(e) &gt; 0" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="phi.pid.i_limit" valueReference="148" description="PID-PID anti-windup clamp on ki*integral(e) &gt; 0" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s2" start="4"/>
     </ScalarVariable>
-    <ScalarVariable name="theta.alpha" valueReference="148" description="NFTSMC alpha &gt; 0: weight of sig(e, m/n) in the surface S" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="theta.alpha" valueReference="149" description="NFTSMC alpha &gt; 0: weight of sig(e, m/n) in the surface S" causality="parameter" variability="tunable" initial="exact">
       <Real start="0.07"/>
     </ScalarVariable>
-    <ScalarVariable name="theta.beta" valueReference="149" description="NFTSMC beta &gt; 0: weight of sig(de/dt, p/q) in the surface S" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="theta.beta" valueReference="150" description="NFTSMC beta &gt; 0: weight of sig(de/dt, p/q) in the surface S" causality="parameter" variability="tunable" initial="exact">
       <Real start="0.06"/>
     </ScalarVariable>
-    <ScalarVariable name="theta.m" valueReference="150" description="NFTSMC exponent numerator m (positive odd), m/n &gt;= p/q" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="theta.m" valueReference="151" description="NFTSMC exponent numerator m (positive odd), m/n &gt;= p/q" causality="parameter" variability="tunable" initial="exact">
       <Integer start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="theta.n" valueReference="151" description="NFTSMC exponent denominator n (positive odd)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="theta.n" valueReference="152" description="NFTSMC exponent denominator n (positive odd)" causality="parameter" variability="tunable" initial="exact">
       <Integer start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="theta.p" valueReference="152" description="NFTSMC exponent numerator p (positive odd), 1 &lt; p/q &lt; 2" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="theta.p" valueReference="153" description="NFTSMC exponent numerator p (positive odd), 1 &lt; p/q &lt; 2" causality="parameter" variability="tunable" initial="exact">
       <Integer start="7"/>
     </ScalarVariable>
-    <ScalarVariable name="theta.q" valueReference="153" description="NFTSMC exponent denominator q (positive odd)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="theta.q" valueReference="154" description="NFTSMC exponent denominator q (positive odd)" causality="parameter" variability="tunable" initial="exact">
       <Integer start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="theta.k1" valueReference="154" description="NFTSMC linear reaching gain k1 &gt; 0" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="theta.k1" valueReference="155" description="NFTSMC linear reaching gain k1 &gt; 0" causality="parameter" variability="tunable" initial="exact">
       <Real start="40"/>
     </ScalarVariable>
-    <ScalarVariable name="theta.k2" valueReference="155" description="NFTSMC switching gain k2 &gt; 0 (through sat(S, delta))" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="theta.k2" valueReference="156" description="NFTSMC switching gain k2 &gt; 0 (through sat(S, delta))" causality="parameter" variability="tunable" initial="exact">
       <Real start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="theta.delta" valueReference="156" description="boundary-layer thickness delta &gt; 0 of sat(S, delta)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="theta.delta" valueReference="157" description="boundary-layer thickness delta &gt; 0 of sat(S, delta)" causality="parameter" variability="tunable" initial="exact">
       <Real start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="theta.omega_o" valueReference="157" description="ESO bandwidth omega_o &gt; 0 (all observer poles at -omega_o)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="theta.omega_o" valueReference="158" description="ESO bandwidth omega_o &gt; 0 (all observer poles at -omega_o)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s" start="50"/>
     </ScalarVariable>
-    <ScalarVariable name="theta.b0" valueReference="158" description="nominal input gain b0 &gt; 0 (1/m or 1/I) of the ESO and the laws" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="theta.b0" valueReference="159" description="nominal input gain b0 &gt; 0 (1/m or 1/I) of the ESO and the laws" causality="parameter" variability="tunable" initial="exact">
       <Real start="0.8"/>
     </ScalarVariable>
-    <ScalarVariable name="theta.td.r1" valueReference="159" description="TD speed factor r1 &gt; 0 (bound on the smoothed reference&apos;s acceleration)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="theta.td.r1" valueReference="160" description="TD speed factor r1 &gt; 0 (bound on the smoothed reference&apos;s acceleration)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s2" start="200"/>
     </ScalarVariable>
-    <ScalarVariable name="theta.td.r2" valueReference="160" description="second TD speed factor r2 &gt; 0 (bound on its jerk)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="theta.td.r2" valueReference="161" description="second TD speed factor r2 &gt; 0 (bound on its jerk)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s3" start="2000"/>
     </ScalarVariable>
-    <ScalarVariable name="theta.td.h0" valueReference="161" description="TD filter factor h0 &gt; 0 (max(h0, h) is used)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="theta.td.h0" valueReference="162" description="TD filter factor h0 &gt; 0 (max(h0, h) is used)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="s" start="0.03"/>
     </ScalarVariable>
-    <ScalarVariable name="theta.omega_c" valueReference="162" description="PD+ESO controller bandwidth omega_c &gt; 0 (kp = omega_c^2, kd = 2 omega_c)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="theta.omega_c" valueReference="163" description="PD+ESO controller bandwidth omega_c &gt; 0 (kp = omega_c^2, kd = 2 omega_c)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s" start="20"/>
     </ScalarVariable>
-    <ScalarVariable name="theta.pid.kp" valueReference="163" description="PID-PID proportional gain kp &gt;= 0 (acceleration units)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="theta.pid.kp" valueReference="164" description="PID-PID proportional gain kp &gt;= 0 (acceleration units)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s2" start="192"/>
     </ScalarVariable>
-    <ScalarVariable name="theta.pid.ki" valueReference="164" description="PID-PID integral gain ki &gt;= 0" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="theta.pid.ki" valueReference="165" description="PID-PID integral gain ki &gt;= 0" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s3" start="512"/>
     </ScalarVariable>
-    <ScalarVariable name="theta.pid.kd" valueReference="165" description="PID-PID derivative gain kd &gt;= 0 (on the measured rate)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="theta.pid.kd" valueReference="166" description="PID-PID derivative gain kd &gt;= 0 (on the measured rate)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s" start="24"/>
     </ScalarVariable>
-    <ScalarVariable name="theta.pid.i_limit" valueReference="166" description="PID-PID anti-windup clamp on ki*integral(e) &gt; 0" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="theta.pid.i_limit" valueReference="167" description="PID-PID anti-windup clamp on ki*integral(e) &gt; 0" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s2" start="4"/>
     </ScalarVariable>
-    <ScalarVariable name="psi.alpha" valueReference="167" description="NFTSMC alpha &gt; 0: weight of sig(e, m/n) in the surface S" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="psi.alpha" valueReference="168" description="NFTSMC alpha &gt; 0: weight of sig(e, m/n) in the surface S" causality="parameter" variability="tunable" initial="exact">
       <Real start="0.07"/>
     </ScalarVariable>
-    <ScalarVariable name="psi.beta" valueReference="168" description="NFTSMC beta &gt; 0: weight of sig(de/dt, p/q) in the surface S" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="psi.beta" valueReference="169" description="NFTSMC beta &gt; 0: weight of sig(de/dt, p/q) in the surface S" causality="parameter" variability="tunable" initial="exact">
       <Real start="0.06"/>
     </ScalarVariable>
-    <ScalarVariable name="psi.m" valueReference="169" description="NFTSMC exponent numerator m (positive odd), m/n &gt;= p/q" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="psi.m" valueReference="170" description="NFTSMC exponent numerator m (positive odd), m/n &gt;= p/q" causality="parameter" variability="tunable" initial="exact">
       <Integer start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="psi.n" valueReference="170" description="NFTSMC exponent denominator n (positive odd)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="psi.n" valueReference="171" description="NFTSMC exponent denominator n (positive odd)" causality="parameter" variability="tunable" initial="exact">
       <Integer start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="psi.p" valueReference="171" description="NFTSMC exponent numerator p (positive odd), 1 &lt; p/q &lt; 2" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="psi.p" valueReference="172" description="NFTSMC exponent numerator p (positive odd), 1 &lt; p/q &lt; 2" causality="parameter" variability="tunable" initial="exact">
       <Integer start="7"/>
     </ScalarVariable>
-    <ScalarVariable name="psi.q" valueReference="172" description="NFTSMC exponent denominator q (positive odd)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="psi.q" valueReference="173" description="NFTSMC exponent denominator q (positive odd)" causality="parameter" variability="tunable" initial="exact">
       <Integer start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="psi.k1" valueReference="173" description="NFTSMC linear reaching gain k1 &gt; 0" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="psi.k1" valueReference="174" description="NFTSMC linear reaching gain k1 &gt; 0" causality="parameter" variability="tunable" initial="exact">
       <Real start="15"/>
     </ScalarVariable>
-    <ScalarVariable name="psi.k2" valueReference="174" description="NFTSMC switching gain k2 &gt; 0 (through sat(S, delta))" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="psi.k2" valueReference="175" description="NFTSMC switching gain k2 &gt; 0 (through sat(S, delta))" causality="parameter" variability="tunable" initial="exact">
       <Real start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="psi.delta" valueReference="175" description="boundary-layer thickness delta &gt; 0 of sat(S, delta)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="psi.delta" valueReference="176" description="boundary-layer thickness delta &gt; 0 of sat(S, delta)" causality="parameter" variability="tunable" initial="exact">
       <Real start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="psi.omega_o" valueReference="176" description="ESO bandwidth omega_o &gt; 0 (all observer poles at -omega_o)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="psi.omega_o" valueReference="177" description="ESO bandwidth omega_o &gt; 0 (all observer poles at -omega_o)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s" start="20"/>
     </ScalarVariable>
-    <ScalarVariable name="psi.b0" valueReference="177" description="nominal input gain b0 &gt; 0 (1/m or 1/I) of the ESO and the laws" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="psi.b0" valueReference="178" description="nominal input gain b0 &gt; 0 (1/m or 1/I) of the ESO and the laws" causality="parameter" variability="tunable" initial="exact">
       <Real start="0.4"/>
     </ScalarVariable>
-    <ScalarVariable name="psi.td.r1" valueReference="178" description="TD speed factor r1 &gt; 0 (bound on the smoothed reference&apos;s acceleration)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="psi.td.r1" valueReference="179" description="TD speed factor r1 &gt; 0 (bound on the smoothed reference&apos;s acceleration)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s2" start="4"/>
     </ScalarVariable>
-    <ScalarVariable name="psi.td.r2" valueReference="179" description="second TD speed factor r2 &gt; 0 (bound on its jerk)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="psi.td.r2" valueReference="180" description="second TD speed factor r2 &gt; 0 (bound on its jerk)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s3" start="40"/>
     </ScalarVariable>
-    <ScalarVariable name="psi.td.h0" valueReference="180" description="TD filter factor h0 &gt; 0 (max(h0, h) is used)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="psi.td.h0" valueReference="181" description="TD filter factor h0 &gt; 0 (max(h0, h) is used)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="s" start="0.005"/>
     </ScalarVariable>
-    <ScalarVariable name="psi.omega_c" valueReference="181" description="PD+ESO controller bandwidth omega_c &gt; 0 (kp = omega_c^2, kd = 2 omega_c)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="psi.omega_c" valueReference="182" description="PD+ESO controller bandwidth omega_c &gt; 0 (kp = omega_c^2, kd = 2 omega_c)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s" start="20"/>
     </ScalarVariable>
-    <ScalarVariable name="psi.pid.kp" valueReference="182" description="PID-PID proportional gain kp &gt;= 0 (acceleration units)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="psi.pid.kp" valueReference="183" description="PID-PID proportional gain kp &gt;= 0 (acceleration units)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s2" start="192"/>
     </ScalarVariable>
-    <ScalarVariable name="psi.pid.ki" valueReference="183" description="PID-PID integral gain ki &gt;= 0" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="psi.pid.ki" valueReference="184" description="PID-PID integral gain ki &gt;= 0" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s3" start="512"/>
     </ScalarVariable>
-    <ScalarVariable name="psi.pid.kd" valueReference="184" description="PID-PID derivative gain kd &gt;= 0 (on the measured rate)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="psi.pid.kd" valueReference="185" description="PID-PID derivative gain kd &gt;= 0 (on the measured rate)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s" start="24"/>
     </ScalarVariable>
-    <ScalarVariable name="psi.pid.i_limit" valueReference="185" description="PID-PID anti-windup clamp on ki*integral(e) &gt; 0" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="psi.pid.i_limit" valueReference="186" description="PID-PID anti-windup clamp on ki*integral(e) &gt; 0" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s2" start="4"/>
     </ScalarVariable>
   </ModelVariables>

@@ -177,6 +177,7 @@ fn table() -> Vec<Variable<Controller>> {
     integer!(t, "controller", fixed, "control law: 1 CGNFTSMC (TD+ESO+NFTSMC), 2 NFTSMC without ESO, 3 PD+ESO, 4 PID-PID"; kind);
     integer!(t, "eso_method", fixed, "ESO discretisation: 1 ZOH current observer (stable for any step), 2 forward Euler (needs omega_o*h < 2)"; eso_method);
     boolean!(t, "gravity_ff", fixed, "feed m*g forward in u_z (the z ESO then estimates the disturbance without gravity)"; core.params.gravity_ff);
+    boolean!(t, "invert_at_measured_yaw", fixed, "invert the virtual force at the measured yaw (true) or at the yaw TD's reference (false, SPEC)"; core.params.invert_at_measured_yaw);
     boolean!(t, "td_start_at_measurement", fixed, "start every TD at the first measurement (true) or at the first reference (false)"; core.params.td_start_at_measurement);
     real!(t, "mass", tunable, Some("kg"), "nominal mass for the gravity feed-forward"; core.params.mass);
     real!(t, "g", tunable, Some("m/s2"), "gravity for the feed-forward"; core.params.g);

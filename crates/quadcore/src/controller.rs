@@ -137,6 +137,12 @@ pub struct ControllerParams {
     /// Feed `m·g` forward in `uz` (the z ESO is then fed `uz − m·g`, so `D̂z` starts near its
     /// steady state). Default on.
     pub gravity_ff: bool,
+    /// Invert the virtual force at the measured yaw ψ instead of the smoothed reference ψd
+    /// (SPEC §3, the default). With ψd, a yaw error turns the thrust direction away from the
+    /// one the position laws asked for — by the whole error when the allocation has cut yaw
+    /// (last priority) during a saturated manoeuvre; with the measured ψ the inversion is exact
+    /// for the heading the vehicle has.
+    pub invert_at_measured_yaw: bool,
     pub eso_method: Discretisation,
     /// Start every TD at the first measurement (default) rather than at the first reference.
     pub td_start_at_measurement: bool,
@@ -251,6 +257,7 @@ impl Default for ControllerParams {
             mass: 2.0,
             g: 9.81,
             gravity_ff: true,
+            invert_at_measured_yaw: false,
             eso_method: Discretisation::Zoh,
             td_start_at_measurement: true,
             limits: Limits {
@@ -552,7 +559,11 @@ impl Controller {
         u[2] += g_ff;
         o.virtual_force = u;
         let ul = limit_force(u, &p.limits);
-        let psi_d = ch[5].td.value();
+        let psi_d = if p.invert_at_measured_yaw {
+            y.att[2]
+        } else {
+            ch[5].td.value()
+        };
         let (f, phi_d, theta_d) = invert(ul, psi_d);
         o.phi_d = phi_d;
         o.theta_d = theta_d;
@@ -834,5 +845,48 @@ mod allocation_tests {
         }
         // The laws' torques go out unclipped (beyond the 1.44 N·m the rotors could give).
         assert!(peak > 2.0, "{peak}");
+    }
+}
+
+#[cfg(test)]
+mod inversion_yaw_tests {
+    use super::*;
+
+    /// With `invert_at_measured_yaw`, `R(φd, θd, ψ measured)·e3·f` is the limited virtual force:
+    /// the thrust points where the position laws asked even when ψ is off its reference.
+    #[test]
+    fn measured_yaw_inversion_points_the_thrust_where_asked() {
+        let p = ControllerParams {
+            invert_at_measured_yaw: true,
+            ..Default::default()
+        };
+        let c = Controller::new(p);
+        let r = Reference {
+            pos: [0.0, 0.0, 0.0],
+            psi: 1.0,
+        };
+        // Yawed 2 rad away from the reference, moving sideways: the x, y laws ask for force.
+        let y = Measurement {
+            att: [0.0, 0.0, -1.0],
+            vel: [0.3, -0.2, 0.0],
+            ..Default::default()
+        };
+        let mut c2 = c.clone();
+        let o0 = c2.output(&r, &y);
+        c2.advance(&r, &y, &o0, 1e-3);
+        let y1 = Measurement {
+            pos: [0.01, -0.02, 0.0],
+            ..y
+        };
+        let o = c2.output(&r, &y1);
+        let ul = limit_force(o.virtual_force, &c2.params.limits);
+        let v = thrust_force(o.thrust, o.phi_d, o.theta_d, y1.att[2]);
+        for i in 0..3 {
+            assert!((v[i] - ul[i]).abs() < 1e-9 * ul[2], "{v:?} vs {ul:?}");
+        }
+        assert!(
+            ul[0].hypot(ul[1]) > 1e-3,
+            "the test needs a horizontal force: {ul:?}"
+        );
     }
 }
