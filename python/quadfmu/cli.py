@@ -148,16 +148,12 @@ def build_parser() -> argparse.ArgumentParser:
     rob_p.add_argument("--vehicle", required=True, metavar="NAME", help="vehicles/NAME.json")
     rob_p.add_argument("--runs", type=_positive_int, default=200, help="Monte Carlo runs (200)")
     rob_p.add_argument("--seed", type=int, required=True, help="Monte Carlo seed")
-    rob_p.add_argument("--workers", type=_non_negative_int, default=None,
-                       help="Dask LocalCluster workers (default: one per core; 0: serial)")
-    rob_p.add_argument("--scheduler", default=None, metavar="ADDRESS",
-                       help="join this Dask scheduler instead of a LocalCluster")
+    _sweep_options(rob_p)
     rob_p.add_argument("--scenario", choices=sorted(SCENARIOS), default="paper")
     rob_p.add_argument("--stop", type=float, default=None, help="horizon [s] (the scenario's)")
     rob_p.add_argument("--gains", type=gains_path, default=None, metavar="FILE",
                        help="gains file (default tuning/<vehicle>/<controller>.json if it "
                             "exists, else the preset's settings)")
-    rob_p.add_argument("--fmu-dir", type=Path, default=None, help="directory with the FMUs")
     rob_p.add_argument("--out", type=Path, default=None,
                        help="results directory (default robustness/<vehicle>/)")
     rob_p.add_argument("--json", action="store_true", help="print the summary as JSON")
@@ -167,12 +163,7 @@ def build_parser() -> argparse.ArgumentParser:
     tune_p.add_argument("--budget", type=_positive_int, required=True,
                         help="closed-loop evaluations")
     tune_p.add_argument("--seed", type=int, required=True, help="optimiser seed")
-    tune_p.add_argument("--workers", type=_non_negative_int, default=None,
-                        help="Dask LocalCluster workers (default: one per core; 0: serial, "
-                             "in this process)")
-    tune_p.add_argument("--scheduler", default=None, metavar="ADDRESS",
-                        help="join this Dask scheduler (tcp://host:8786) instead of a "
-                             "LocalCluster")
+    _sweep_options(tune_p)
     tune_p.add_argument("--resume", action="store_true",
                         help="continue the evaluation log of an interrupted run")
     tune_p.add_argument("--stop", type=float, default=None,
@@ -180,9 +171,6 @@ def build_parser() -> argparse.ArgumentParser:
     tune_p.add_argument("--vehicle", default=None, metavar="NAME",
                         help="tune for a vehicle preset vehicles/NAME.json (writes "
                              "tuning/NAME/<controller>.json)")
-    tune_p.add_argument("--fmu-dir", type=Path, default=None,
-                        help="directory with the FMUs (default: target/fmu under the repository "
-                             "root)")
     tune_p.add_argument("--json", action="store_true",
                         help="print the tuned set's document on stdout and nothing else")
     tune_p.add_argument("--loop-fmu", type=Path, default=None,
@@ -192,6 +180,19 @@ def build_parser() -> argparse.ArgumentParser:
     tune_p.add_argument("--out", type=Path, default=None,
                         help="where <controller>.json and .ssv go (default tuning/)")
     return parser
+
+
+def _sweep_options(parser: argparse.ArgumentParser) -> None:
+    """Where a sweep (tune, robust) runs, and on which FMUs."""
+    parser.add_argument("--workers", type=_non_negative_int, default=None,
+                        help="Dask LocalCluster workers (default: one per core; 0: serial, in "
+                             "this process)")
+    parser.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                        help="join this Dask scheduler (tcp://host:8786) instead of a "
+                             "LocalCluster")
+    parser.add_argument("--fmu-dir", type=Path, default=None,
+                        help="directory with the FMUs (default: target/fmu under the repository "
+                             "root)")
 
 
 def _positive_int(text: str) -> int:

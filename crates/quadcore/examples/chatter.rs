@@ -4,25 +4,12 @@
 use quadcore::sim::{run_paper, RunOptions};
 use quadcore::{ControllerKind, ControllerParams, PlantParams};
 
-fn chatter(r: &quadcore::sim::RunResult) -> f64 {
-    let late: Vec<_> = r.samples.iter().filter(|s| s.t >= 3.0).collect();
-    let sum: f64 = late
-        .windows(2)
-        .map(|w| {
-            (0..3)
-                .map(|i| (w[1].output.tau[i] - w[0].output.tau[i]).abs())
-                .sum::<f64>()
-        })
-        .sum();
-    sum / (late.len() - 1) as f64
-}
-
 fn report(name: &str, c: ControllerParams) {
     let r = run_paper(c, PlantParams::default(), RunOptions::default());
     let rms = r.rms(10.0, 40.0);
     println!(
         "{name:40} chatter {:8.4} | ISE {:.3} {:.4} {:.3} | RMS mm {:.2} {:.2} {:.2}",
-        chatter(&r),
+        r.chatter(3.0),
         r.ise[0],
         r.ise[1],
         r.ise[2],

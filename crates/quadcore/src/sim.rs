@@ -62,6 +62,21 @@ impl RunResult {
         acc.map(|a| (a / n.max(1) as f64).sqrt())
     }
 
+    /// SPEC §9 torque chatter: the mean over samples with `t ≥ t0` (after the first of them) of
+    /// `|Δτx| + |Δτy| + |Δτz|` between consecutive samples, N·m per step.
+    pub fn chatter(&self, t0: f64) -> f64 {
+        let late: Vec<_> = self.samples.iter().filter(|s| s.t >= t0).collect();
+        let sum: f64 = late
+            .windows(2)
+            .map(|w| {
+                (0..3)
+                    .map(|i| (w[1].output.tau[i] - w[0].output.tau[i]).abs())
+                    .sum::<f64>()
+            })
+            .sum();
+        sum / late.len().saturating_sub(1).max(1) as f64
+    }
+
     /// Largest `|e|` of any axis.
     pub fn max_abs_error(&self) -> f64 {
         self.samples

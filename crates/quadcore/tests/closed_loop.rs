@@ -81,26 +81,12 @@ fn cgnftsmc_never_reads_the_velocity_measurements() {
     assert_ne!(c.samples[1000].plant, d.samples[1000].plant);
 }
 
-/// SPEC §9 chatter: mean over t_k ∈ [3, 40) of |Δτx| + |Δτy| + |Δτz| between consecutive steps.
-fn chatter(r: &RunResult) -> f64 {
-    let late: Vec<_> = r.samples.iter().filter(|s| s.t >= 3.0).collect();
-    let sum: f64 = late
-        .windows(2)
-        .map(|w| {
-            (0..3)
-                .map(|i| (w[1].output.tau[i] - w[0].output.tau[i]).abs())
-                .sum::<f64>()
-        })
-        .sum();
-    sum / (late.len() - 1) as f64
-}
-
 /// The shipped defaults meet SPEC §9's chatter bound (0.02 N·m per step) for all four laws; with
 /// the old 5 ms attitude TDs every law had ±25 N·m bursts (≈ 0.1), which this would catch.
 #[test]
 fn defaults_do_not_chatter() {
     for kind in ALL {
-        let c = chatter(&run(kind, false));
+        let c = run(kind, false).chatter(3.0);
         assert!(c <= 0.02, "{kind:?}: chatter {c} N·m per step");
     }
 }
