@@ -211,7 +211,7 @@ def test_gains_file_errors_name_the_variable_and_the_file(fmu_dir, tmp_path):
     assert str(refused) in r.stderr and "x.omega_c = -1 must be finite and > 0" in r.stderr
 
 
-COMMITTED = sorted(TUNING.glob("*.json"))
+COMMITTED = sorted(p for p in TUNING.glob("*.json") if p.name != "report.json")
 
 
 @pytest.mark.parametrize("path", COMMITTED, ids=[p.stem for p in COMMITTED])
