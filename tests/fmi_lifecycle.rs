@@ -201,29 +201,83 @@ fn unsupported_functions_return_error_and_log() {
     f.assert_logged("illegal call sequence");
 }
 
+/// Regression: a status kind the function does not provide returned fmi2Error and broke the
+/// instance. FMI 2.0 says fmi2Discard, the instance unchanged (it steps on).
 #[test]
-fn status_functions() {
-    let f = Fmu::initialized::<Integrator>();
+fn unsupported_status_kinds_are_discarded_and_the_instance_goes_on() {
+    let mut f = Fmu::initialized::<Integrator>();
     unsafe {
         let mut s = OK;
-        assert_eq!(fmi2GetStatus(f.c, fmi2DoStepStatus, &mut s), ERROR);
-        f.assert_logged("fmi2GetStatus");
-    }
-    let f = Fmu::initialized::<Integrator>();
-    unsafe {
+        assert_eq!(fmi2GetStatus(f.c, fmi2DoStepStatus, &mut s), DISCARD);
+        f.assert_logged("status kind 0 is not provided");
         let mut i = 0;
-        assert_eq!(fmi2GetIntegerStatus(f.c, fmi2DoStepStatus, &mut i), ERROR);
-    }
-    let f = Fmu::initialized::<Integrator>();
-    unsafe {
+        assert_eq!(fmi2GetIntegerStatus(f.c, fmi2DoStepStatus, &mut i), DISCARD);
         let mut p: fmi2String = std::ptr::null();
-        assert_eq!(fmi2GetStringStatus(f.c, fmi2PendingStatus, &mut p), ERROR);
-    }
-    let f = Fmu::initialized::<Integrator>();
-    unsafe {
+        assert_eq!(fmi2GetStringStatus(f.c, fmi2PendingStatus, &mut p), DISCARD);
         let mut x = 0.0;
-        assert_eq!(fmi2GetRealStatus(f.c, fmi2DoStepStatus, &mut x), ERROR);
+        assert_eq!(fmi2GetRealStatus(f.c, fmi2DoStepStatus, &mut x), DISCARD);
+        assert_eq!(fmi2GetRealStatus(f.c, 12345, &mut x), DISCARD);
+        let mut b = 0;
+        assert_eq!(fmi2GetBooleanStatus(f.c, -1, &mut b), DISCARD);
+        assert_eq!((x, b, i), (0.0, 0, 0), "nothing written");
+        // A NULL value pointer is still an error.
+        assert_eq!(
+            fmi2GetRealStatus(f.c, fmi2LastSuccessfulTime, std::ptr::null_mut()),
+            ERROR
+        );
     }
+    let mut f = Fmu::initialized::<Integrator>();
+    unsafe {
+        let mut s = OK;
+        assert_eq!(fmi2GetStatus(f.c, fmi2DoStepStatus, &mut s), DISCARD);
+    }
+    assert_eq!(f.step(H), OK, "the instance is unchanged and steps on");
+    assert_eq!(f.get_integer(Integrator::VR_STEPS), (OK, 1));
+}
+
+/// Regression: the logger ran while the instance was borrowed, so a logger calling back into
+/// the FMU re-entered it. The inner calls are refused with fmi2Error, unlogged, and the outer
+/// call and the instance go on.
+#[test]
+fn a_logger_that_calls_back_into_the_fmu_is_refused() {
+    use std::sync::{Arc, Mutex};
+    let mut f = Fmu::initialized::<Integrator>();
+    let seen: Arc<Mutex<Vec<fmi2Status>>> = Arc::default();
+    let c = f.c as usize;
+    let sink = Arc::clone(&seen);
+    f.log.set_hook(Some(Box::new(move |_r: &Record| {
+        let c = c as fmi2Component;
+        let mut y = 0.0;
+        let vr = Integrator::VR_Y;
+        let mut st = std::ptr::null_mut();
+        let statuses = unsafe {
+            [
+                fmi2DoStep(c, 0.0, H, fmi2True),
+                fmi2GetReal(c, &vr, 1, &mut y),
+                fmi2SetReal(c, &vr, 1, &y),
+                fmi2GetFMUstate(c, &mut st),
+                fmi2Reset(c),
+                fmi2Terminate(c),
+            ]
+        };
+        // Would free the instance under the outer call: refused too.
+        unsafe { fmi2FreeInstance(c) };
+        if let Ok(mut v) = sink.lock() {
+            v.extend(statuses);
+        }
+    })));
+    // An outer call that logs: a NaN input is discarded with a message.
+    assert_eq!(f.set_real(Integrator::VR_U, f64::NAN), DISCARD);
+    f.log.set_hook(None);
+    let seen = seen.lock().map(|v| v.clone()).unwrap_or_default();
+    assert_eq!(seen, vec![ERROR; 6], "every re-entrant call refused");
+    let logs = f.logs();
+    assert_eq!(logs.len(), 1, "only the outer call logged: {logs:?}");
+    assert!(logs[0].message.contains("not finite"), "{logs:?}");
+    // The instance was neither stepped, reset nor freed, and goes on.
+    assert_eq!(f.get_integer(Integrator::VR_STEPS), (OK, 0));
+    assert_eq!(f.step(H), OK);
+    assert_eq!(f.get_integer(Integrator::VR_STEPS), (OK, 1));
 }
 
 #[test]

@@ -4,10 +4,17 @@
 //! table, catches panics (a panic is logged, returns `fmi2Fatal` and leaves the instance in the
 //! `fatal` state, which refuses every further call but `fmi2FreeInstance`), and moves the instance
 //! to the `error` state when a call fails with `fmi2Error`.
+//!
+//! A call on an instance that is already inside a call (a logger callback that calls back into
+//! the FMU, or two threads breaking FMI's one-caller-per-instance rule) is refused with
+//! `fmi2Error`, unlogged (logging would call the re-entering logger again) and without touching
+//! the instance, which goes on with the outer call.
 #![allow(non_snake_case, clippy::missing_safety_doc)]
 #![deny(unsafe_op_in_unsafe_fn)]
 
+use core::cell::UnsafeCell;
 use core::ffi::{c_char, CStr};
+use core::sync::atomic::{AtomicBool, Ordering};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use super::instance::{Ctx, FmuState, Slave};
@@ -16,8 +23,15 @@ use super::registry;
 use super::state::{self as st, Func, State, Status};
 use super::types::*;
 
-/// An instance as seen through `fmi2Component`.
+/// An instance as seen through `fmi2Component`: a busy flag, and the instance proper, reached
+/// only by the call that set the flag.
 pub(crate) struct Component {
+    busy: AtomicBool,
+    inner: UnsafeCell<Instance>,
+}
+
+/// The instance proper: glue state and model.
+pub(crate) struct Instance {
     pub(crate) ctx: Ctx,
     pub(crate) slave: Box<dyn Slave>,
 }
@@ -35,41 +49,62 @@ fn panic_message(payload: &(dyn core::any::Any + Send)) -> &str {
 /// Run `body` on the instance `c` as FMI function `f`; see the module documentation.
 ///
 /// # Safety
-/// `c` must be NULL or a pointer returned by `fmi2Instantiate` and not yet freed, not used
-/// concurrently from another thread (FMI 2.0 requires calls on one instance to be serialized).
+/// `c` must be NULL or a pointer returned by `fmi2Instantiate` and not yet freed.
 pub(crate) unsafe fn guard(
     c: fmi2Component,
     f: &'static Func,
-    body: impl FnOnce(&mut Component) -> Status,
+    body: impl FnOnce(&mut Instance) -> Status,
 ) -> fmi2Status {
     if c.is_null() {
         return fmi2Status::fmi2Error;
     }
     // SAFETY: per this function's contract `c` points to a live `Component` created by
-    // `fmi2Instantiate` (a `Box<Component>`), and no other reference to it exists during the call.
-    let comp = unsafe { &mut *c.cast::<Component>() };
-    comp.ctx.func = f.name;
-    if !f.allowed_in(comp.ctx.state) {
-        let state = comp.ctx.state;
-        comp.ctx.report(
+    // `fmi2Instantiate` (a `Box<Component>`). Only a shared reference is formed here: a
+    // re-entrant or concurrent call may hold one too.
+    let comp = unsafe { &*c.cast::<Component>() };
+    if comp
+        .busy
+        .compare_exchange(false, true, Ordering::Acquire, Ordering::Relaxed)
+        .is_err()
+    {
+        return fmi2Status::fmi2Error;
+    }
+    // SAFETY: the busy flag was clear and is now set by this call, so no other reference to the
+    // instance exists until it is cleared below; every other call is refused above.
+    let inst = unsafe { &mut *comp.inner.get() };
+    let status = checked(inst, f, body);
+    comp.busy.store(false, Ordering::Release);
+    status
+}
+
+/// The state-table check, the panic barrier and the state update of [`guard`].
+fn checked(
+    inst: &mut Instance,
+    f: &'static Func,
+    body: impl FnOnce(&mut Instance) -> Status,
+) -> fmi2Status {
+    inst.ctx.func = f.name;
+    if !f.allowed_in(inst.ctx.state) {
+        let state = inst.ctx.state;
+        inst.ctx.report(
             Status::Error,
             format_args!("illegal call sequence: not allowed in state {state:?}"),
         );
         if state != State::Fatal {
-            comp.ctx.state = State::Error;
+            inst.ctx.state = State::Error;
         }
         return fmi2Status::fmi2Error;
     }
-    let status = match catch_unwind(AssertUnwindSafe(|| body(&mut *comp))) {
+    let status = match catch_unwind(AssertUnwindSafe(|| body(&mut *inst))) {
         Ok(s) => s,
-        Err(payload) => comp.ctx.report(
+        Err(payload) => inst.ctx.report(
             Status::Fatal,
             format_args!("panic in the model: {}", panic_message(&*payload)),
         ),
     };
     match status {
-        Status::Fatal => comp.ctx.state = State::Fatal,
-        Status::Error if comp.ctx.state != State::Fatal => comp.ctx.state = State::Error,
+        Status::Fatal => inst.ctx.state = State::Fatal,
+        Status::Error if inst.ctx.state != State::Fatal => inst.ctx.state = State::Error,
         _ => {}
     }
     status.into()
@@ -112,7 +147,7 @@ fn null_arg(ctx: &Ctx, what: &str) -> Status {
 type GetFn<T> = fn(&mut dyn Slave, &mut Ctx, &[u32], &mut [T]) -> Status;
 type SetFn<T> = fn(&mut dyn Slave, &mut Ctx, &[u32], &[T]) -> Status;
 
-impl Component {
+impl Instance {
     /// # Safety
     /// `vr` and `out` must be NULL or valid for `n` elements.
     unsafe fn get<T>(&mut self, vr: *const u32, n: usize, out: *mut T, g: GetFn<T>) -> Status {
@@ -272,7 +307,7 @@ impl Component {
     }
 
     /// # Safety
-    /// As [`Component::serialized`]; `size` NULL or writable.
+    /// As [`Instance::serialized`]; `size` NULL or writable.
     unsafe fn serialized_size(&mut self, state: fmi2FMUstate, size: *mut usize) -> Status {
         if size.is_null() {
             return null_arg(&self.ctx, "size");
@@ -289,7 +324,7 @@ impl Component {
     }
 
     /// # Safety
-    /// As [`Component::serialized`]; `buf` NULL or writable for `size` bytes.
+    /// As [`Instance::serialized`]; `buf` NULL or writable for `size` bytes.
     unsafe fn serialize(&mut self, state: fmi2FMUstate, buf: *mut fmi2Byte, size: usize) -> Status {
         // SAFETY: forwarded from this function's contract.
         let bytes = match unsafe { self.serialized(state) } {
@@ -349,18 +384,21 @@ impl Component {
 
     /// # Safety
     /// `value` must be NULL or writable.
+    /// A status kind this function does not provide → `fmi2Discard` (FMI 2.0 section 4.2.3),
+    /// the instance unchanged.
     unsafe fn write_status<T>(&self, value: *mut T, v: Option<T>, kind: fmi2StatusKind) -> Status {
-        let Some(v) = v else {
-            return self.ctx.report(
-                Status::Error,
-                format_args!(
-                    "status kind {kind} is not available (the FMU never returns fmi2Pending)"
-                ),
-            );
-        };
         if value.is_null() {
             return null_arg(&self.ctx, "value");
         }
+        let Some(v) = v else {
+            return self.ctx.report(
+                Status::Discard,
+                format_args!(
+                    "status kind {kind} is not provided by this function (the FMU never \
+                     returns fmi2Pending)"
+                ),
+            );
+        };
         // SAFETY: non-NULL and writable per this function's contract.
         unsafe { value.write(v) };
         Status::Ok
@@ -436,7 +474,11 @@ unsafe fn instantiate(
                 F,
                 format_args!("instantiated model {}", entry.model_identifier),
             );
-            Box::into_raw(Box::new(Component { ctx, slave })).cast()
+            let comp = Component {
+                busy: AtomicBool::new(false),
+                inner: UnsafeCell::new(Instance { ctx, slave }),
+            };
+            Box::into_raw(Box::new(comp)).cast()
         }
         Ok(None) => core::ptr::null_mut(),
         Err(payload) => {
@@ -526,7 +568,7 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2St
         guard(
             c,
             &st::ENTER_INITIALIZATION_MODE,
-            Component::enter_initialization_mode,
+            Instance::enter_initialization_mode,
         )
     }
 }
@@ -538,7 +580,7 @@ pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Sta
         guard(
             c,
             &st::EXIT_INITIALIZATION_MODE,
-            Component::exit_initialization_mode,
+            Instance::exit_initialization_mode,
         )
     }
 }
@@ -546,13 +588,13 @@ pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Sta
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
     // SAFETY: the master's FMI obligations on `c`.
-    unsafe { guard(c, &st::TERMINATE, Component::terminate) }
+    unsafe { guard(c, &st::TERMINATE, Instance::terminate) }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
     // SAFETY: the master's FMI obligations on `c`.
-    unsafe { guard(c, &st::RESET, Component::reset) }
+    unsafe { guard(c, &st::RESET, Instance::reset) }
 }
 
 #[no_mangle]

@@ -41,10 +41,14 @@ struct Env {
     ctx: *mut c_void,
 }
 
+/// Called with each record from inside the logger callback (to test re-entry).
+pub type Hook = Box<dyn FnMut(&Record) + Send>;
+
 /// A recording logger; keep it alive (boxed, it does not move) while instances use it.
 pub struct TestLogger {
     env: Env,
     records: Mutex<Vec<Record>>,
+    hook: Mutex<Option<Hook>>,
 }
 
 fn lossy(p: *const c_char) -> String {
@@ -73,6 +77,12 @@ unsafe extern "C" fn sink(
         format: lossy(format),
         message: lossy(message),
     };
+    // A hook that makes the FMU log again finds the lock taken and is skipped, not deadlocked.
+    if let Ok(mut h) = logger.hook.try_lock() {
+        if let Some(f) = h.as_mut() {
+            f(&r);
+        }
+    }
     if let Ok(mut v) = logger.records.lock() {
         v.push(r);
     }
@@ -87,6 +97,7 @@ impl TestLogger {
                 ctx: core::ptr::null_mut(),
             },
             records: Mutex::new(Vec::new()),
+            hook: Mutex::new(None),
         });
         let p: *mut TestLogger = &mut *b;
         b.env.ctx = p.cast();
@@ -101,6 +112,13 @@ impl TestLogger {
             freeMemory: None,
             stepFinished: None,
             componentEnvironment: (&self.env as *const Env).cast_mut().cast(),
+        }
+    }
+
+    /// Call `hook` with every record from inside the callback, before it is recorded.
+    pub fn set_hook(&self, hook: Option<Hook>) {
+        if let Ok(mut h) = self.hook.lock() {
+            *h = hook;
         }
     }
 
