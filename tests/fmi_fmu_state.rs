@@ -80,7 +80,7 @@ fn serialized_state_reproduces_the_rest_in_another_instance() {
     let t_saved = f.t;
     let first = run_rest(&mut f, N);
 
-    let mut g = Fmu::new::<Integrator>();
+    let mut g = Fmu::initialized::<Integrator>();
     let (r, s) = deserialize(&g, &buf);
     assert_eq!(r, OK, "{:?}", g.logs());
     unsafe { assert_eq!(fmi2SetFMUstate(g.c, s), OK) };
@@ -156,14 +156,90 @@ fn bad_buffers_are_refused() {
     free(&g, s);
 }
 
+/// Regression: a state taken in Instantiated and set after initialization restored the
+/// lifecycle state too, and the next fmi2DoStep failed. The lifecycle state now stays; the
+/// model and the time come from the state, parameters applied as at initialization.
 #[test]
-fn restoring_brings_back_the_glue_state() {
-    let mut f = Fmu::initialized::<Integrator>();
-    assert_eq!(f.step(H), OK);
-    let s = get_state(&f);
+fn restoring_keeps_the_lifecycle_state() {
+    let mut f = Fmu::new::<Integrator>();
+    assert_eq!(f.set_real(Integrator::VR_K, 3.0), OK);
+    let early = get_state(&f);
+    f.init();
+    assert_eq!(f.set_real(Integrator::VR_K, 5.0), OK);
+    for _ in 0..3 {
+        assert_eq!(f.step(H), OK);
+    }
+    unsafe { assert_eq!(fmi2SetFMUstate(f.c, early), OK) };
+    // Still stepComplete, back at t = 0 with k = 3 applied (two_k is derived from it).
+    assert_eq!(f.real(Integrator::VR_K), 3.0);
+    assert_eq!(f.real(Integrator::VR_TWO_K), 6.0);
+    assert_eq!(f.get_integer(Integrator::VR_STEPS), (OK, 0));
+    f.t = 0.0;
+    assert_eq!(f.step(H), OK, "{:?}", f.logs());
+
+    // A state taken while stepping, set after fmi2Terminate: still terminated.
+    let late = get_state(&f);
     unsafe { assert_eq!(fmi2Terminate(f.c), OK) };
-    assert_eq!(f.step(H), ERROR);
-    unsafe { assert_eq!(fmi2SetFMUstate(f.c, s), OK) };
-    assert_eq!(f.do_step(H, H), OK, "time and stepComplete restored");
+    unsafe { assert_eq!(fmi2SetFMUstate(f.c, late), OK) };
+    let mut b = 0;
+    unsafe { assert_eq!(fmi2GetBooleanStatus(f.c, fmi2Terminated, &mut b), OK) };
+    assert_eq!(f.do_step(H, H), ERROR);
+    f.assert_logged("illegal call sequence");
+
+    // In `error` a restore is the standard's way to go on: the snapshot's lifecycle state.
+    unsafe { assert_eq!(fmi2SetFMUstate(f.c, late), OK) };
+    assert_eq!(f.do_step(H, H), OK, "{:?}", f.logs());
+
+    // A state set before initialization stays there too, and is validated at its exit.
+    let g = Fmu::new::<Integrator>();
+    unsafe { assert_eq!(fmi2SetFMUstate(g.c, late), OK) };
+    assert_eq!(g.do_step(H, H), ERROR, "not initialized yet");
+    free(&f, early);
+    free(&f, late);
+}
+
+/// A restored state's parameters are validated: a state holding k = -1 (taken before
+/// initialization, where values are not yet checked) is refused once stepping.
+#[test]
+fn a_state_with_invalid_parameters_is_refused() {
+    let f = Fmu::new::<Integrator>();
+    assert_eq!(f.set_real(Integrator::VR_K, -1.0), OK);
+    let bad = get_state(&f);
+    let buf = serialize(&f, bad);
+    let g = Fmu::initialized::<Integrator>();
+    unsafe { assert_eq!(fmi2SetFMUstate(g.c, bad), ERROR) };
+    g.assert_logged("invalid parameters, not restored: k");
+    assert_eq!(g.real(Integrator::VR_K), 2.0, "model unchanged");
+    // The same through a serialized copy.
+    let h = Fmu::initialized::<Integrator>();
+    let (r, st) = deserialize(&h, &buf);
+    assert_eq!(r, OK);
+    unsafe { assert_eq!(fmi2SetFMUstate(h.c, st), ERROR) };
+    assert_eq!(h.real(Integrator::VR_K), 2.0);
+    free(&h, st);
+    free(&f, bad);
+}
+
+/// The serialized state carries a hash of the variable table: a state written by a build with
+/// another table (same model, same GUID) is refused even with a valid checksum.
+#[test]
+fn a_state_from_another_variable_table_is_refused() {
+    use quadrotor_fmu::fmi::model::schema_hash;
+    let f = Fmu::initialized::<Integrator>();
+    let s = get_state(&f);
+    let mut buf = serialize(&f, s);
     free(&f, s);
+    let at = 8 + 2 + 2 + Integrator::GUID.len();
+    let hash = u32::from_le_bytes(buf[at..at + 4].try_into().unwrap());
+    assert_eq!(hash, schema_hash::<Integrator>());
+    assert_ne!(schema_hash::<Integrator>(), schema_hash::<Echo>());
+    buf[at] ^= 0x5a;
+    let n = buf.len() - 4;
+    let crc = crc32fast::hash(&buf[..n]).to_le_bytes();
+    buf[n..].copy_from_slice(&crc);
+    let g = Fmu::initialized::<Integrator>();
+    let (r, st) = deserialize(&g, &buf);
+    assert_eq!(r, ERROR);
+    assert!(st.is_null());
+    g.assert_logged("another variable table");
 }

@@ -10,7 +10,7 @@ use core::fmt;
 use serde::{Deserialize, Serialize};
 
 use super::log::Logger;
-use super::model::{Access, Causality, Model, Variability, Variable};
+use super::model::{schema_hash, Access, Causality, Model, Variability, Variable};
 use super::serial::{self, SerialError};
 use super::state::{State, Status};
 use super::types::{fmi2Boolean, fmi2Integer};
@@ -273,8 +273,10 @@ impl<M: Model> ModelSlave<M> {
 
     /// Set `values` at `vr`. A call is one transaction for the parameters it changes while
     /// stepping: they are validated together once (so `x.p` and `x.q` can change together), and
-    /// if the model refuses the combination every one of them is restored (`fmi2Discard`). A call
-    /// that fails with `fmi2Error` part-way also restores the parameters it had changed.
+    /// if the model refuses the combination the model is put back exactly as it was before the
+    /// call's parameters were stored, derived quantities included (`fmi2Discard`). A call that
+    /// fails with `fmi2Error` part-way also restores the parameters it had changed. Inputs stored
+    /// by the call stay stored.
     fn set<T: Scalar>(&mut self, ctx: &mut Ctx, vr: &[u32], values: &[T::C]) -> Status {
         let mut worst = Status::Ok;
         // Parameters changed while stepping. Allocated only when a
@@ -315,7 +317,6 @@ impl<M: Model> ModelSlave<M> {
                 ));
                 continue;
             }
-            ctx.stale = true;
             let validate = var.causality == Causality::Parameter
                 && !matches!(ctx.state, State::Instantiated | State::InitializationMode);
             if validate {
@@ -325,15 +326,24 @@ impl<M: Model> ModelSlave<M> {
                     old: get(&self.model),
                     new: v,
                 });
+            } else {
+                ctx.stale = true;
             }
             set(&mut self.model, v);
         }
         if undo.is_empty() {
             return worst;
         }
+        // The setters only store values; derived quantities change in `apply_parameters`
+        // alone. This copy (no heap: the models are plain values) holds them as they were.
+        let before = self.model.clone();
         match self.model.apply_parameters() {
-            Ok(()) => worst,
+            Ok(()) => {
+                ctx.stale = true;
+                worst
+            }
             Err(e) => {
+                self.model = before;
                 let status = self.rollback(&undo, Status::Discard);
                 let list = |f: &dyn Fn(&Undo<M, T>) -> String| {
                     undo.iter().map(f).collect::<Vec<_>>().join(", ")
@@ -346,34 +356,21 @@ impl<M: Model> ModelSlave<M> {
                 } else {
                     ("values", " (refused together)")
                 };
-                let failed = if status == Status::Error {
-                    "; restoring the old values failed too"
-                } else {
-                    ""
-                };
                 worst.max(ctx.report(
                     status,
-                    format_args!(
-                        "{names}: {value} {new} refused{restore}, {old} kept: {e}{failed}"
-                    ),
+                    format_args!("{names}: {value} {new} refused{restore}, {old} kept: {e}"),
                 ))
             }
         }
     }
 
-    /// Put back the parameters in `undo` (newest first) and re-apply them; `status`, or
-    /// `fmi2Error` if the model refuses even the old values.
+    /// Put back the old values of the parameters in `undo` (newest first); `status`. The
+    /// derived quantities were not touched since the call began, so nothing is re-applied.
     fn rollback<T: Scalar>(&mut self, undo: &[Undo<M, T>], status: Status) -> Status {
-        if undo.is_empty() {
-            return status;
-        }
         for u in undo.iter().rev() {
             (u.set)(&mut self.model, u.old);
         }
-        match self.model.apply_parameters() {
-            Ok(()) => status,
-            Err(_) => Status::Error,
-        }
+        status
     }
 
     fn snap(&self, ctx: &Ctx) -> Snapshot<M> {
@@ -484,14 +481,44 @@ impl<M: Model> Slave for ModelSlave<M> {
         }
     }
 
+    /// Restore semantics: the model's values and the FMU time come from the state; the
+    /// lifecycle state stays what it is (a state taken before initialization can be set while
+    /// stepping and the other way round), except in `error`, where a restore is the standard's
+    /// way to go on and brings back the lifecycle state the snapshot was taken in. Set into a
+    /// stepping state, the snapshot's parameters are validated first (refused with `fmi2Error`
+    /// and the model unchanged if invalid); a snapshot taken before initialization is then
+    /// applied as `fmi2ExitInitializationMode` would.
     fn restore(&mut self, ctx: &mut Ctx, state: &FmuState) -> Status {
         let Some(s) = state.0.downcast_ref::<Snapshot<M>>() else {
             return Self::foreign(ctx);
         };
-        self.model.clone_from(&s.model);
+        let target = if ctx.state == State::Error {
+            s.state
+        } else {
+            ctx.state
+        };
+        let before_init = |st: State| matches!(st, State::Instantiated | State::InitializationMode);
+        if before_init(target) {
+            self.model.clone_from(&s.model);
+            ctx.stale = s.stale;
+        } else {
+            let mut applied = s.model.clone();
+            if let Err(e) = applied.apply_parameters() {
+                return ctx.report(
+                    Status::Error,
+                    format_args!("the FMU state holds invalid parameters, not restored: {e}"),
+                );
+            }
+            if before_init(s.state) {
+                self.model = applied;
+                ctx.stale = true;
+            } else {
+                self.model.clone_from(&s.model);
+                ctx.stale = s.stale;
+            }
+        }
         ctx.time = s.time;
-        ctx.state = s.state;
-        ctx.stale = s.stale;
+        ctx.state = target;
         Status::Ok
     }
 
@@ -500,7 +527,7 @@ impl<M: Model> Slave for ModelSlave<M> {
             return Err(Self::foreign(ctx));
         };
         match postcard::to_allocvec(s) {
-            Ok(payload) => Ok(serial::encode(M::GUID, &payload)),
+            Ok(payload) => Ok(serial::encode(M::GUID, schema_hash::<M>(), &payload)),
             Err(e) => Err(ctx.report(
                 Status::Error,
                 format_args!("serializing the state failed: {e}"),
@@ -509,7 +536,7 @@ impl<M: Model> Slave for ModelSlave<M> {
     }
 
     fn deserialize(&self, ctx: &Ctx, bytes: &[u8]) -> Result<Box<dyn Any>, Status> {
-        let decoded = serial::decode(M::GUID, bytes).and_then(|payload| {
+        let decoded = serial::decode(M::GUID, schema_hash::<M>(), bytes).and_then(|payload| {
             match postcard::take_from_bytes::<Snapshot<M>>(payload) {
                 Ok((s, [])) => Ok(s),
                 Ok((_, rest)) => Err(SerialError::Payload(format!(

@@ -116,3 +116,24 @@ pub trait Model: Default + Clone + Serialize + DeserializeOwned + 'static {
     /// outputs are functions of time. `fmi2Reset` starts again from `M::default()` at t = 0.
     fn setup_experiment(&mut self, _start_time: f64) {}
 }
+
+/// A fingerprint of `M`'s variable table: CRC-32 of the model identifier and, per variable, its
+/// value reference, name, type, causality, variability and unit. A serialized FMU state carries
+/// it, so a state written by a build with another variable table is refused.
+pub fn schema_hash<M: Model>() -> u32 {
+    let mut h = crc32fast::Hasher::new();
+    h.update(M::MODEL_IDENTIFIER.as_bytes());
+    for v in M::variables() {
+        let kind: u8 = match v.access {
+            Access::Real { .. } => b'R',
+            Access::Integer { .. } => b'I',
+            Access::Boolean { .. } => b'B',
+        };
+        h.update(&v.vr.to_le_bytes());
+        h.update(v.name.as_bytes());
+        h.update(&[0, kind, v.causality as u8, v.variability as u8]);
+        h.update(v.unit.unwrap_or("").as_bytes());
+        h.update(&[0]);
+    }
+    h.finalize()
+}

@@ -3,9 +3,10 @@
 //! | bytes | content |
 //! |---|---|
 //! | 8 | magic `QFMUSTAT` |
-//! | 2 | format version, little endian (currently 1) |
+//! | 2 | format version, little endian (currently 2) |
 //! | 2 | GUID length `n`, little endian |
 //! | n | the model's GUID (UTF-8) |
+//! | 4 | schema hash of the model's variable table ([`schema_hash`](super::model::schema_hash)) |
 //! | 8 | payload length `p`, little endian |
 //! | p | payload: the postcard encoding of the model and glue state |
 //! | 4 | CRC-32 (IEEE) of all preceding bytes, little endian |
@@ -15,7 +16,7 @@ use core::fmt;
 /// Magic bytes at the start of every serialized state.
 pub const MAGIC: [u8; 8] = *b"QFMUSTAT";
 /// Current format version.
-pub const VERSION: u16 = 1;
+pub const VERSION: u16 = 2;
 
 /// Why a buffer is not a valid serialized state of this model.
 #[derive(Debug, PartialEq, Eq)]
@@ -24,6 +25,7 @@ pub enum SerialError {
     BadMagic,
     UnsupportedVersion(u16),
     ForeignModel(String),
+    ForeignSchema { expected: u32, found: u32 },
     LengthMismatch { declared: u64, actual: usize },
     BadChecksum,
     Payload(String),
@@ -43,6 +45,11 @@ impl fmt::Display for SerialError {
             SerialError::ForeignModel(g) => {
                 write!(f, "serialized state belongs to another model (GUID {g})")
             }
+            SerialError::ForeignSchema { expected, found } => write!(
+                f,
+                "serialized state comes from a build with another variable table (schema hash \
+                 {found:08x}, this build {expected:08x})"
+            ),
             SerialError::LengthMismatch { declared, actual } => write!(
                 f,
                 "serialized state length mismatch: header declares {declared} payload bytes, \
@@ -56,16 +63,17 @@ impl fmt::Display for SerialError {
 
 impl std::error::Error for SerialError {}
 
-/// Frame `payload` for the model with `guid`.
-pub fn encode(guid: &str, payload: &[u8]) -> Vec<u8> {
+/// Frame `payload` for the model with `guid` and variable-table hash `schema`.
+pub fn encode(guid: &str, schema: u32, payload: &[u8]) -> Vec<u8> {
     let g = guid.as_bytes();
     let g_len = u16::try_from(g.len()).unwrap_or(u16::MAX);
     let g = &g[..usize::from(g_len)];
-    let mut out = Vec::with_capacity(8 + 2 + 2 + g.len() + 8 + payload.len() + 4);
+    let mut out = Vec::with_capacity(8 + 2 + 2 + g.len() + 4 + 8 + payload.len() + 4);
     out.extend_from_slice(&MAGIC);
     out.extend_from_slice(&VERSION.to_le_bytes());
     out.extend_from_slice(&g_len.to_le_bytes());
     out.extend_from_slice(g);
+    out.extend_from_slice(&schema.to_le_bytes());
     out.extend_from_slice(&(payload.len() as u64).to_le_bytes());
     out.extend_from_slice(payload);
     let crc = crc32fast::hash(&out);
@@ -88,8 +96,9 @@ fn array<const N: usize>(buf: &mut &[u8]) -> Result<[u8; N], SerialError> {
     Ok(a)
 }
 
-/// Check the framing of `buf` for the model with `guid` and return the payload.
-pub fn decode<'a>(guid: &str, buf: &'a [u8]) -> Result<&'a [u8], SerialError> {
+/// Check the framing of `buf` for the model with `guid` and variable-table hash `schema`, and
+/// return the payload.
+pub fn decode<'a>(guid: &str, schema: u32, buf: &'a [u8]) -> Result<&'a [u8], SerialError> {
     let whole = buf;
     let mut rest = buf;
     if array::<8>(&mut rest)? != MAGIC {
@@ -101,6 +110,7 @@ pub fn decode<'a>(guid: &str, buf: &'a [u8]) -> Result<&'a [u8], SerialError> {
     }
     let g_len = u16::from_le_bytes(array(&mut rest)?);
     let g = take(&mut rest, usize::from(g_len))?;
+    let found = u32::from_le_bytes(array(&mut rest)?);
     let p_len = u64::from_le_bytes(array(&mut rest)?);
     let remaining = rest.len();
     if remaining < 4 || (remaining - 4) as u64 != p_len {
@@ -123,6 +133,12 @@ pub fn decode<'a>(guid: &str, buf: &'a [u8]) -> Result<&'a [u8], SerialError> {
             String::from_utf8_lossy(g).into_owned(),
         ));
     }
+    if found != schema {
+        return Err(SerialError::ForeignSchema {
+            expected: schema,
+            found,
+        });
+    }
     Ok(&rest[..rest.len() - 4])
 }
 
@@ -132,19 +148,26 @@ mod tests {
 
     #[test]
     fn roundtrip_and_rejections() {
-        let buf = encode("{abc}", b"hello");
-        assert_eq!(decode("{abc}", &buf), Ok(&b"hello"[..]));
+        let buf = encode("{abc}", 7, b"hello");
+        assert_eq!(decode("{abc}", 7, &buf), Ok(&b"hello"[..]));
         assert!(matches!(
-            decode("{other}", &buf),
+            decode("{other}", 7, &buf),
             Err(SerialError::ForeignModel(_))
         ));
+        assert_eq!(
+            decode("{abc}", 8, &buf),
+            Err(SerialError::ForeignSchema {
+                expected: 8,
+                found: 7
+            })
+        );
         for n in 0..buf.len() {
-            assert!(decode("{abc}", &buf[..n]).is_err(), "truncated to {n}");
+            assert!(decode("{abc}", 7, &buf[..n]).is_err(), "truncated to {n}");
         }
         for i in 0..buf.len() {
             let mut b = buf.clone();
             b[i] ^= 0x40;
-            assert!(decode("{abc}", &b).is_err(), "flipped byte {i}");
+            assert!(decode("{abc}", 7, &b).is_err(), "flipped byte {i}");
         }
     }
 }
