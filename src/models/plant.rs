@@ -113,6 +113,7 @@ fn table() -> Vec<Variable<Plant>> {
     state_variable!(init t, 9, "init.phi_dot", "rad/s", "roll rate");
     state_variable!(init t, 10, "init.theta_dot", "rad/s", "pitch rate");
     state_variable!(init t, 11, "init.psi_dot", "rad/s", "yaw rate");
+    integer!(t, "max_substeps", tunable, "most RK4 sub-steps one fmi2DoStep may take, 1 to 1000000: a step needing more (h > max_substeps*max_substep) is refused with fmi2Error, so every call returns in bounded time"; core.params.max_substeps);
     t.finish()
 }
 
@@ -149,7 +150,12 @@ impl Model for Plant {
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), ModelError> {
         let before = self.core.state;
-        self.core.step(h);
+        if let Err(e) = self.core.step(h) {
+            return Err(ModelError {
+                variable: Some("max_substeps"),
+                message: e.to_string(),
+            });
+        }
         self.started = true;
         if self.core.state.iter().all(|v| v.is_finite()) {
             Ok(())

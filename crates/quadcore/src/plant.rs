@@ -8,6 +8,13 @@
 //! θ̈ = φ̇ψ̇(Iz−Ix)/Iy + τy/Iy − k5/Iy·θ̇ + d5
 //! ψ̈ = φ̇θ̇(Ix−Iy)/Iz + τz/Iz − k6/Iz·ψ̇ + d6
 //! ```
+//!
+//! In rotor-speed mode the first-order motor lag `ϖ̇ = (ϖ_cmd − ϖ)/τ` is solved exactly over
+//! each sub-step (the command is held), and the rigid body's RK4 stages use the exact rotor
+//! speeds at their times: no step-size limit however short `τ` is.
+//!
+//! A step needs `ceil(h/max_substep)` sub-steps; more than `max_substeps` is refused
+//! ([`SubstepLimit`]), so one step costs bounded time whatever `h` and `max_substep` are.
 
 use crate::error::{non_negative, positive, ParamError, Rule};
 use crate::mixer::Mixer;
@@ -65,6 +72,9 @@ pub struct PlantParams {
     /// Largest RK4 sub-step, s: a communication step `h` is split into `ceil(h/max_substep)`
     /// equal RK4 steps.
     pub max_substep: f64,
+    /// Most sub-steps one step may take (1 ..= [`MAX_SUBSTEPS_LIMIT`]): a step needing more
+    /// is refused, so its cost is bounded.
+    pub max_substeps: i32,
     /// Initial `[x, y, z, φ, θ, ψ, ẋ, ẏ, ż, φ̇, θ̇, ψ̇]`.
     pub initial: [f64; 12],
 }
@@ -82,8 +92,51 @@ impl Default for PlantParams {
             omega_max: 1500.0,
             motor_tau: 0.0,
             max_substep: 1e-3,
+            max_substeps: 100_000,
             initial: [0.0; 12],
         }
+    }
+}
+
+/// The largest `max_substeps` accepted (about 0.1 s of RK4 on a desktop core).
+pub const MAX_SUBSTEPS_LIMIT: i32 = 1_000_000;
+
+/// The names of the initial-state parameters, in state order (the FMU's `init.*`).
+pub const INITIAL_NAMES: [&str; 12] = [
+    "init.x",
+    "init.y",
+    "init.z",
+    "init.phi",
+    "init.theta",
+    "init.psi",
+    "init.vx",
+    "init.vy",
+    "init.vz",
+    "init.phi_dot",
+    "init.theta_dot",
+    "init.psi_dot",
+];
+
+/// A step the plant refuses: it needs more than `max_substeps` sub-steps (or `h` is not a
+/// positive finite number).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SubstepLimit {
+    /// The step asked for, s.
+    pub h: f64,
+    /// `ceil(h/max_substep)` (may be infinite or NaN).
+    pub needed: f64,
+    /// The limit in force.
+    pub max_substeps: i32,
+}
+
+impl core::fmt::Display for SubstepLimit {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        write!(
+            f,
+            "a step of h = {} s needs {} RK4 sub-steps of at most max_substep, more than \
+             max_substeps = {}: take a smaller communication step or raise max_substep",
+            self.h, self.needed, self.max_substeps
+        )
     }
 }
 
@@ -112,13 +165,16 @@ impl PlantParams {
         }
         non_negative("motor_tau", self.motor_tau)?;
         positive("max_substep", self.max_substep)?;
-        for v in self.initial {
+        if !(1..=MAX_SUBSTEPS_LIMIT).contains(&self.max_substeps) {
+            return Err(ParamError::new(
+                "max_substeps",
+                f64::from(self.max_substeps),
+                Rule::Range("[1, 1000000]"),
+            ));
+        }
+        for (name, v) in INITIAL_NAMES.iter().zip(self.initial) {
             if !v.is_finite() {
-                return Err(ParamError::new(
-                    "initial state",
-                    v,
-                    Rule::Range("finite values"),
-                ));
+                return Err(ParamError::new(name, v, Rule::Range("finite values")));
             }
         }
         Ok(())
@@ -183,31 +239,51 @@ impl Plant {
         o
     }
 
-    /// The time derivative of the state for the held input.
+    /// The time derivative of the state for the held input (rotor speeds from the state when
+    /// there is a motor lag).
     pub fn derivative(&self, s: &State) -> State {
+        let p = &self.params;
+        match p.input_mode {
+            InputMode::ForceTorque => {
+                self.body_derivative(s, &Vector4::from(self.input.force_torque))
+            }
+            InputMode::RotorSpeed => {
+                let cmd = self.rotor_command();
+                let lag = p.motor_tau > 0.0;
+                let w = if lag {
+                    Vector4::new(s[12], s[13], s[14], s[15])
+                } else {
+                    cmd
+                };
+                let mut ds = self.body_derivative(s, &self.rotor_forces(&w));
+                if lag {
+                    for i in 0..4 {
+                        ds[12 + i] = (cmd[i] - s[12 + i]) / p.motor_tau;
+                    }
+                }
+                ds
+            }
+        }
+    }
+
+    /// The commanded rotor speeds, clamped to `[omega_min, omega_max]`.
+    fn rotor_command(&self) -> Vector4<f64> {
+        let p = &self.params;
+        Vector4::from(self.input.omega.map(|w| w.clamp(p.omega_min, p.omega_max)))
+    }
+
+    /// `[f, τx, τy, τz]` from rotor speeds `w`.
+    fn rotor_forces(&self, w: &Vector4<f64>) -> Vector4<f64> {
+        self.params.mixer.forces(&w.component_mul(w))
+    }
+
+    /// The rigid body's derivative for thrust and torques `ft` (rotor components 0).
+    fn body_derivative(&self, s: &State, ft: &Vector4<f64>) -> State {
         let p = &self.params;
         let (ix, iy, iz) = (p.inertia[0], p.inertia[1], p.inertia[2]);
         let k = &p.drag;
         let d = &self.input.disturbance;
         let mut ds = State::zeros();
-        let ft = match p.input_mode {
-            InputMode::ForceTorque => Vector4::from(self.input.force_torque),
-            InputMode::RotorSpeed => {
-                let mut w2 = Vector4::zeros();
-                for i in 0..4 {
-                    let cmd = self.input.omega[i].clamp(p.omega_min, p.omega_max);
-                    let w = s[12 + i];
-                    ds[12 + i] = if p.motor_tau > 0.0 {
-                        (cmd - w) / p.motor_tau
-                    } else {
-                        0.0
-                    };
-                    let w_eff = if p.motor_tau > 0.0 { w } else { cmd };
-                    w2[i] = w_eff * w_eff;
-                }
-                p.mixer.forces(&w2)
-            }
-        };
         let (f, tx, ty, tz) = (ft[0], ft[1], ft[2], ft[3]);
         let (sphi, cphi) = libm::sincos(s[3]);
         let (sth, cth) = libm::sincos(s[4]);
@@ -225,19 +301,72 @@ impl Plant {
         ds
     }
 
-    /// Advance by `h` with the held input: `ceil(h/max_substep)` classical RK4 steps.
-    pub fn step(&mut self, h: f64) {
-        let n = libm::ceil(h / self.params.max_substep).max(1.0);
-        let dt = h / n;
+    /// The number of sub-steps a step `h` takes, or why it is refused.
+    pub fn substeps(&self, h: f64) -> Result<u32, SubstepLimit> {
+        let max = self.params.max_substeps;
+        let needed = libm::ceil(h / self.params.max_substep).max(1.0);
+        let refuse = SubstepLimit {
+            h,
+            needed,
+            max_substeps: max,
+        };
+        // NaN and infinity fail the comparison too.
+        if h > 0.0 && h.is_finite() && needed <= f64::from(max.max(1)) {
+            Ok(needed as u32)
+        } else {
+            Err(refuse)
+        }
+    }
+
+    /// Advance by `h` with the held input: `ceil(h/max_substep)` classical RK4 steps, at most
+    /// `max_substeps` (else nothing changes and the step is refused). In rotor-speed mode with
+    /// a motor lag the rotor speeds follow the lag's exact solution and the RK4 stages of the
+    /// rigid body use them at the stage times.
+    pub fn step(&mut self, h: f64) -> Result<(), SubstepLimit> {
+        let n = self.substeps(h)?;
+        let dt = h / f64::from(n);
+        let p = &self.params;
         let mut s = self.state;
-        for _ in 0..(n as u64) {
-            let k1 = self.derivative(&s);
-            let k2 = self.derivative(&(s + k1 * (0.5 * dt)));
-            let k3 = self.derivative(&(s + k2 * (0.5 * dt)));
-            let k4 = self.derivative(&(s + k3 * dt));
-            s += (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (dt / 6.0);
+        match p.input_mode {
+            InputMode::RotorSpeed if p.motor_tau > 0.0 => {
+                let cmd = self.rotor_command();
+                let decay_half = libm::exp(-0.5 * dt / p.motor_tau);
+                let decay = decay_half * decay_half;
+                for _ in 0..n {
+                    let w0 = Vector4::new(s[12], s[13], s[14], s[15]);
+                    let w_half = cmd + (w0 - cmd) * decay_half;
+                    let w1 = cmd + (w0 - cmd) * decay;
+                    let (f0, f_half, f1) = (
+                        self.rotor_forces(&w0),
+                        self.rotor_forces(&w_half),
+                        self.rotor_forces(&w1),
+                    );
+                    let k1 = self.body_derivative(&s, &f0);
+                    let k2 = self.body_derivative(&(s + k1 * (0.5 * dt)), &f_half);
+                    let k3 = self.body_derivative(&(s + k2 * (0.5 * dt)), &f_half);
+                    let k4 = self.body_derivative(&(s + k3 * dt), &f1);
+                    s += (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (dt / 6.0);
+                    for i in 0..4 {
+                        s[12 + i] = w1[i];
+                    }
+                }
+            }
+            _ => {
+                let ft = match p.input_mode {
+                    InputMode::ForceTorque => Vector4::from(self.input.force_torque),
+                    InputMode::RotorSpeed => self.rotor_forces(&self.rotor_command()),
+                };
+                for _ in 0..n {
+                    let k1 = self.body_derivative(&s, &ft);
+                    let k2 = self.body_derivative(&(s + k1 * (0.5 * dt)), &ft);
+                    let k3 = self.body_derivative(&(s + k2 * (0.5 * dt)), &ft);
+                    let k4 = self.body_derivative(&(s + k3 * dt), &ft);
+                    s += (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (dt / 6.0);
+                }
+            }
         }
         self.state = s;
+        Ok(())
     }
 }
 
@@ -250,7 +379,7 @@ mod tests {
         let mut p = Plant::default();
         p.input.force_torque = [2.0 * 9.81, 0.0, 0.0, 0.0];
         for _ in 0..10_000 {
-            p.step(1e-3);
+            assert_eq!(p.step(1e-3), Ok(()));
         }
         assert!(
             p.outputs().iter().all(|v| v.abs() < 1e-12),
@@ -270,7 +399,7 @@ mod tests {
         let hover = (2.0 * 9.81 / (4.0 * 8e-6f64)).sqrt();
         p.input.omega = [hover; 4];
         for _ in 0..2000 {
-            p.step(1e-3);
+            assert_eq!(p.step(1e-3), Ok(()));
         }
         assert!(
             p.outputs().iter().all(|v| v.abs() < 1e-9),
@@ -287,7 +416,7 @@ mod tests {
         let c = 0.012 / 2.0;
         let g = 9.81;
         for _ in 0..2000 {
-            p.step(1e-3);
+            assert_eq!(p.step(1e-3), Ok(()));
         }
         let t: f64 = 2.0;
         let z = -(g / c) * t + g / (c * c) * (1.0 - (-c * t).exp());
@@ -308,7 +437,7 @@ mod tests {
         p.input.force_torque = [25.0, 0.3, -0.2, 0.4];
         p.input.disturbance = [0.1, 0.0, 0.0, 0.2, 0.0, 0.0];
         for _ in 0..20 {
-            p.step(0.1);
+            assert_eq!(p.step(0.1), Ok(()));
         }
         p.state
     }
@@ -323,6 +452,93 @@ mod tests {
             ratio > 13.0 && ratio < 19.0,
             "ratio {ratio} (e1 {e1}, e2 {e2})"
         );
+    }
+
+    /// Regression: with `motor_tau = 1e-4` at the default 1 ms sub-step, explicit RK4 on the lag
+    /// diverged (rotor_1 ≈ −2.7e124 after 50 steps). The lag is now solved exactly.
+    #[test]
+    fn stiff_motor_lag_follows_the_exact_solution() {
+        let par = PlantParams {
+            input_mode: InputMode::RotorSpeed,
+            motor_tau: 1e-4,
+            ..Default::default()
+        };
+        let mut p = Plant::new(par);
+        let w0 = p.state[12];
+        let cmd = [w0 + 100.0, w0 - 50.0, w0, 1400.0];
+        p.input.omega = cmd;
+        assert_eq!(p.step(1e-3), Ok(()));
+        let exact = cmd[0] + (w0 - cmd[0]) * (-10.0f64).exp();
+        assert!(
+            (p.state[12] - exact).abs() < 1e-9 * exact,
+            "{} vs {exact}",
+            p.state[12]
+        );
+        for _ in 0..49 {
+            assert_eq!(p.step(1e-3), Ok(()));
+        }
+        for i in 0..4 {
+            assert!((p.state[12 + i] - cmd[i]).abs() < 1e-6, "{:?}", p.state);
+        }
+        assert!(p.state.iter().all(|v| v.is_finite()));
+    }
+
+    /// The split (exact lag, RK4 body) agrees with a fine explicit RK4 of the whole system.
+    #[test]
+    fn motor_lag_integration_matches_a_fine_reference() {
+        let par = PlantParams {
+            input_mode: InputMode::RotorSpeed,
+            motor_tau: 0.02,
+            ..Default::default()
+        };
+        let mut fast = Plant::new(par);
+        let mut fine = fast.clone();
+        for k in 0..400 {
+            let w = 1100.0 + 100.0 * libm::sin(k as f64 * 0.05);
+            let cmd = [w, 1105.0, 2.0 * 1100.0 - w, 1095.0];
+            fast.input.omega = cmd;
+            fine.input.omega = cmd;
+            assert_eq!(fast.step(1e-3), Ok(()));
+            // Explicit RK4 of the full state at 1 µs.
+            let dt = 1e-6;
+            let mut s = fine.state;
+            for _ in 0..1000 {
+                let k1 = fine.derivative(&s);
+                let k2 = fine.derivative(&(s + k1 * (0.5 * dt)));
+                let k3 = fine.derivative(&(s + k2 * (0.5 * dt)));
+                let k4 = fine.derivative(&(s + k3 * dt));
+                s += (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (dt / 6.0);
+            }
+            fine.state = s;
+        }
+        let err = (fast.state - fine.state).norm();
+        assert!(err < 1e-6, "{err}: {:?} vs {:?}", fast.state, fine.state);
+        assert!(fine.state[3].abs() > 1e-3, "the test must move the vehicle");
+    }
+
+    /// Regression: a step needing ceil(h/max_substep) > max_substeps sub-steps is refused at
+    /// once and changes nothing (h = 1e9 s ran about a day).
+    #[test]
+    fn too_many_substeps_are_refused() {
+        let mut p = Plant::default();
+        p.input.force_torque = [30.0, 0.0, 0.0, 0.0];
+        let before = p.state;
+        let e = p.step(1e9).unwrap_err();
+        assert_eq!(e.needed, 1e12);
+        assert_eq!(e.max_substeps, 100_000);
+        assert_eq!(p.state, before);
+        for h in [f64::NAN, f64::INFINITY, 0.0, -1.0] {
+            assert!(p.step(h).is_err(), "{h}");
+        }
+        p.params.max_substep = 5e-324;
+        assert!(p.step(1e-3).is_err());
+        p.params.max_substep = 1e-3;
+        assert_eq!(p.substeps(100.0), Ok(100_000));
+        assert!(p.substeps(100.001).is_err());
+        p.params.max_substeps = 0;
+        assert_eq!(p.params.validate().unwrap_err().name, "max_substeps");
+        p.params.max_substeps = MAX_SUBSTEPS_LIMIT + 1;
+        assert_eq!(p.params.validate().unwrap_err().name, "max_substeps");
     }
 
     #[test]

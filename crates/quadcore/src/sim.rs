@@ -120,7 +120,9 @@ pub fn run(
             disturbance: d,
             output: o,
         });
-        plant.step(opt.h);
+        if plant.step(opt.h).is_err() {
+            break; // more sub-steps than max_substeps: the run ends here
+        }
         ctrl.advance(&r, &m, &o, opt.h);
     }
     RunResult { samples, ise }
