@@ -492,6 +492,17 @@ impl<M: Model> Slave for ModelSlave<M> {
         let Some(s) = state.0.downcast_ref::<Snapshot<M>>() else {
             return Self::foreign(ctx);
         };
+        if !super::state::GET_FMU_STATE.allowed_in(s.state) {
+            // Only a forged serialized state can claim one (fatal, stepInProgress).
+            return ctx.report(
+                Status::Error,
+                format_args!(
+                    "the FMU state claims lifecycle state {:?}, which no fmi2GetFMUstate \
+                     records; not restored",
+                    s.state
+                ),
+            );
+        }
         let target = if ctx.state == State::Error {
             s.state
         } else {

@@ -101,8 +101,10 @@ pub trait Model: Default + Clone + Serialize + DeserializeOwned + 'static {
     fn variables() -> &'static [Variable<Self>];
 
     /// Validate every parameter and rebuild derived quantities. Called at
-    /// `fmi2ExitInitializationMode` (error → `fmi2Error`) and after a tunable parameter is set
-    /// while stepping (error → the glue restores the old value and returns `fmi2Discard`).
+    /// `fmi2ExitInitializationMode` (error → `fmi2Error`), after a tunable parameter is set
+    /// while stepping (error → the glue puts the model back as it was before the call and
+    /// returns `fmi2Discard`) and on a copy of a restored FMU state. Setters only store values:
+    /// derived quantities change here alone. Every variable an error names is in the table.
     fn apply_parameters(&mut self) -> Result<(), ModelError>;
 
     /// Recompute outputs from the current inputs and state (direct feedthrough). The glue calls it

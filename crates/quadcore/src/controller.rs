@@ -398,6 +398,9 @@ pub struct Controller {
     /// False until the first [`Controller::advance`]: the states are then initialised from
     /// that sample (TDs and ESOs at the measurement).
     pub started: bool,
+    /// The pose `[x, y, z, φ, θ, ψ]` measured at the last [`Controller::advance`], to detect a
+    /// frozen measurement ([`Controller::effective_measurement`]).
+    pub last_pose: [f64; 6],
 }
 
 impl Default for Controller {
@@ -446,6 +449,7 @@ impl Controller {
             params,
             channels: [ChannelState::default(); 6],
             started: false,
+            last_pose: [0.0; 6],
         }
     }
 
@@ -453,6 +457,7 @@ impl Controller {
     pub fn reset(&mut self) {
         self.channels = [ChannelState::default(); 6];
         self.started = false;
+        self.last_pose = [0.0; 6];
     }
 
     /// The states the first sample starts from.
@@ -498,9 +503,41 @@ impl Controller {
         ((st.td.accel() - d_hat + feedback) / cp.eso.b0, s, e)
     }
 
+    /// Whether `y`'s pose is the last sample's bit for bit: a held measurement (a sensor
+    /// dropout the master bridges by repeating the last value). A flying vehicle's pose never
+    /// repeats exactly; one at exact rest does, and then the ESOs' predictions equal it.
+    pub fn measurement_frozen(&self, y: &Measurement) -> bool {
+        let pose = [y.pos[0], y.pos[1], y.pos[2], y.att[0], y.att[1], y.att[2]];
+        self.started
+            && pose
+                .iter()
+                .zip(&self.last_pose)
+                .all(|(a, b)| a.to_bits() == b.to_bits())
+    }
+
+    /// The measurement the laws and the ESOs use: `y`, or while it is frozen
+    /// ([`Controller::measurement_frozen`]) each channel's ESO prediction `ẑ1` (pose) and `ẑ2`
+    /// (rates). The observers then run open loop on the control actually applied (their
+    /// innovation is 0) and every law on their prediction, instead of integrating a growing
+    /// error against a pose that no longer moves (0.5 s of that flung the vehicle tens of
+    /// metres away). Identical to `y` whenever the pose changed.
+    pub fn effective_measurement(&self, y: &Measurement) -> Measurement {
+        if !self.measurement_frozen(y) {
+            return *y;
+        }
+        let z = |i: usize| self.channels[i].eso.z;
+        Measurement {
+            pos: [z(0)[0], z(1)[0], z(2)[0]],
+            att: [z(3)[0], z(4)[0], z(5)[0]],
+            vel: [z(0)[1], z(1)[1], z(2)[1]],
+            rate: [z(3)[1], z(4)[1], z(5)[1]],
+        }
+    }
+
     /// The command for reference `r` and measurement `y` at this sample. Does not change the
     /// state, so calling it again with the same inputs gives the same output.
     pub fn output(&self, r: &Reference, y: &Measurement) -> Output {
+        let y = &self.effective_measurement(y);
         let init;
         let ch: &[ChannelState; 6] = if self.started {
             &self.channels
@@ -565,6 +602,9 @@ impl Controller {
             self.channels = self.initial_channels(r, y);
             self.started = true;
         }
+        let raw = [y.pos[0], y.pos[1], y.pos[2], y.att[0], y.att[1], y.att[2]];
+        let y = &self.effective_measurement(y);
+        self.last_pose = raw;
         let p = &self.params;
         for (i, c) in self.channels.iter_mut().enumerate() {
             let cp = &p.channels[i];

@@ -30,10 +30,10 @@ impl PidParams {
     }
 
     pub fn validate(&self) -> Result<(), ParamError> {
-        non_negative("pid_kp", self.kp)?;
-        non_negative("pid_ki", self.ki)?;
-        non_negative("pid_kd", self.kd)?;
-        positive("pid_i_limit", self.i_limit)
+        non_negative("pid.kp", self.kp)?;
+        non_negative("pid.ki", self.ki)?;
+        non_negative("pid.kd", self.kd)?;
+        positive("pid.i_limit", self.i_limit)
     }
 }
 

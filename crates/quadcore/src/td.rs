@@ -44,9 +44,9 @@ pub struct TdParams {
 
 impl TdParams {
     pub fn validate(&self) -> Result<(), ParamError> {
-        positive("td_r1", self.r1)?;
-        positive("td_r2", self.r2)?;
-        positive("td_h0", self.h0)
+        positive("td.r1", self.r1)?;
+        positive("td.r2", self.r2)?;
+        positive("td.h0", self.h0)
     }
 }
 
