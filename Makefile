@@ -8,13 +8,18 @@ VENV    := .venv
 PY      := $(VENV)/bin/python
 EMBEDDED_TARGET := thumbv7em-none-eabihf
 FMUS    := target/fmu/QuadrotorController.fmu target/fmu/QuadrotorPlant.fmu target/fmu/QuadrotorScenario.fmu
+LINUX_SO := target/x86_64-unknown-linux-gnu/release/libquadrotor_fmu.so
+FUZZ_BIN := target/release/fuzz-fmi
+FUZZ_SECONDS ?= 1200
+FUZZ_SEED    ?= 1
 
-.PHONY: paper test setup toolchain venv fmu embedded lint rust-test python-test xml clean
+.PHONY: paper test setup toolchain venv fmu embedded lint rust-test python-test xml clean \
+        fuzz-build fuzz-smoke fuzz memcheck
 
 paper: setup fmu
 	$(PY) -m quadfmu paper
 
-test: setup lint rust-test embedded fmu python-test
+test: setup lint rust-test embedded fmu memcheck fuzz-smoke python-test
 
 setup: toolchain venv
 
@@ -22,6 +27,8 @@ toolchain:
 	rustup target add $(EMBEDDED_TARGET) x86_64-pc-windows-gnu
 	command -v x86_64-w64-mingw32-gcc >/dev/null || \
 	  { apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y gcc-mingw-w64-x86-64; }
+	command -v valgrind >/dev/null || \
+	  { apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y valgrind; }
 
 venv: $(VENV)/.installed
 
@@ -49,6 +56,31 @@ rust-test:
 
 python-test: venv fmu
 	$(PY) -m pytest -q tests/python
+
+# docs/RELIABILITY.md. The stable fuzzer over the exported C API (src/bin/fuzz-fmi.rs), every
+# model of the library, from the committed seed corpus fuzz/corpus/.
+fuzz-build:
+	cargo build --release --features fuzz --bin fuzz-fmi
+
+# About a minute, fixed seed (part of make test).
+fuzz-smoke: fuzz-build
+	$(FUZZ_BIN) --seconds 60 --seed 1 --corpus fuzz/corpus
+
+# The long run: make fuzz FUZZ_SECONDS=1200 FUZZ_SEED=7; inputs that reach new coverage are
+# kept in target/fuzz/new-corpus (fold them in with fuzz-fmi --minimize).
+fuzz: fuzz-build
+	$(FUZZ_BIN) --seconds $(FUZZ_SECONDS) --seed $(FUZZ_SEED) --corpus fuzz/corpus \
+	  --save-corpus target/fuzz/new-corpus
+
+# 100 instances of each shipped FMU, full lifecycle with FMU state get/set/serialize, driven
+# from C (tests/native/fmu_memcheck.c) on the shipped linux64 binary under valgrind memcheck:
+# any invalid access or leak fails.
+memcheck: fmu
+	gcc -O1 -g -Wall -Wextra -Werror -o target/fmu_memcheck tests/native/fmu_memcheck.c -ldl -lm
+	valgrind --error-exitcode=99 --leak-check=full --show-leak-kinds=definite,indirect,possible \
+	  --errors-for-leak-kinds=definite,indirect,possible \
+	  target/fmu_memcheck $(LINUX_SO) 100 200 modelDescription/QuadrotorController.xml \
+	  modelDescription/QuadrotorPlant.xml modelDescription/QuadrotorScenario.xml
 
 # Regenerate modelDescription/*.xml from the variable tables.
 xml:

@@ -11,7 +11,7 @@ use std::sync::OnceLock;
 use serde::{Deserialize, Serialize};
 
 use super::model_error;
-use super::table::Table;
+use super::table::{Table, Variables};
 use crate::fmi::model::{Dependencies, Model, ModelError, Variability, Variable};
 use quadcore::controller::{ControllerParams, Output, Reference};
 use quadcore::eso::Discretisation;
@@ -131,7 +131,7 @@ macro_rules! channel_outputs {
 }
 
 #[rustfmt::skip]
-fn table() -> Vec<Variable<Controller>> {
+fn table() -> Variables<Controller> {
     let mut t = Table::<Controller>::default();
     // Inputs: reference, measured pose, measured rates.
     stale_input!(t, "x_ref", "m", "reference x", reference.pos[0]);
@@ -207,8 +207,8 @@ impl Model for Controller {
         baselines";
 
     fn variables() -> &'static [Variable<Self>] {
-        static TABLE: OnceLock<Vec<Variable<Controller>>> = OnceLock::new();
-        TABLE.get_or_init(table)
+        static TABLE: OnceLock<Variables<Controller>> = OnceLock::new();
+        TABLE.get_or_init(table).as_slice()
     }
 
     fn apply_parameters(&mut self) -> Result<(), ModelError> {

@@ -12,7 +12,7 @@ use std::sync::OnceLock;
 
 use serde::{Deserialize, Serialize};
 
-use super::table::Table;
+use super::table::{Table, Variables};
 use crate::fmi::model::{Dependencies, Model, ModelError, Variability, Variable};
 use quadcore::controller::Reference;
 use quadcore::scenario::{MetricWindows, OnlineMetrics, Scenario as Kind};
@@ -78,7 +78,7 @@ impl Scenario {
 }
 
 #[rustfmt::skip]
-fn table() -> Vec<Variable<Scenario>> {
+fn table() -> Variables<Scenario> {
     let mut t = Table::<Scenario>::default();
     // Inputs: the plant's pose and the controller's command, sampled at each fmi2DoStep.
     input!(t, "x", "m", "plant position x"; pose[0]);
@@ -133,8 +133,8 @@ impl Model for Scenario {
         metrics (ISE, chatter, peak tilt, RMS)";
 
     fn variables() -> &'static [Variable<Self>] {
-        static TABLE: OnceLock<Vec<Variable<Scenario>>> = OnceLock::new();
-        TABLE.get_or_init(table)
+        static TABLE: OnceLock<Variables<Scenario>> = OnceLock::new();
+        TABLE.get_or_init(table).as_slice()
     }
 
     fn apply_parameters(&mut self) -> Result<(), ModelError> {

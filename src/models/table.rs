@@ -1,16 +1,27 @@
 //! Building a variable table with value references assigned in declaration order
 //! (`variables()[i].vr == i`), so each variable is written exactly once.
 
+use arrayvec::ArrayVec;
+
 use crate::fmi::model::{Access, Causality, Dependencies, Variability, Variable};
+
+/// The most variables a model may declare.
+pub const MAX_VARIABLES: usize = 256;
+
+/// A finished table: fixed-capacity storage, kept in a `static` by each model, so the library
+/// holds no heap memory of its own (a host that unloads it leaks nothing).
+pub type Variables<M> = ArrayVec<Variable<M>, MAX_VARIABLES>;
 
 /// Accumulates variables; `vr` is the position in the table.
 pub struct Table<M: 'static> {
-    vars: Vec<Variable<M>>,
+    vars: Variables<M>,
 }
 
 impl<M: 'static> Default for Table<M> {
     fn default() -> Self {
-        Self { vars: Vec::new() }
+        Self {
+            vars: ArrayVec::new(),
+        }
     }
 }
 
@@ -124,7 +135,7 @@ impl<M: 'static> Table<M> {
         )
     }
 
-    pub fn finish(self) -> Vec<Variable<M>> {
+    pub fn finish(self) -> Variables<M> {
         self.vars
     }
 }
