@@ -205,7 +205,7 @@ fn unsupported_functions_return_error_and_log() {
 /// instance. FMI 2.0 says fmi2Discard, the instance unchanged (it steps on).
 #[test]
 fn unsupported_status_kinds_are_discarded_and_the_instance_goes_on() {
-    let mut f = Fmu::initialized::<Integrator>();
+    let f = Fmu::initialized::<Integrator>();
     unsafe {
         let mut s = OK;
         assert_eq!(fmi2GetStatus(f.c, fmi2DoStepStatus, &mut s), DISCARD);

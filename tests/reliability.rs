@@ -33,7 +33,7 @@ fn named(message: &str) -> &str {
 /// alone on the defaults; returns the messages.
 fn parameter_errors<M: Model>() -> Vec<String> {
     const REALS: [f64; 8] = [-1.0, 0.0, -1e300, 1e300, 5e-324, 2.0, 1e9, -5e-324];
-    const INTS: [i32; 9] = [0, -1, 2, 3, 4, 9, 1_000_001, i32::MIN, i32::MAX];
+    const INTS: [i32; 9] = [0, -1, 2, 3, 4, 9, 250_001, i32::MIN, i32::MAX];
     let mut out = Vec::new();
     for v in M::variables() {
         if v.causality != Causality::Parameter {
@@ -143,12 +143,9 @@ fn a_plant_step_needing_too_many_substeps_is_refused_at_once() {
     // At the limit (100 s of 1 ms sub-steps) the step is taken.
     assert_eq!(p.step(100.0), OK);
     // The limit is a tunable parameter, itself bounded.
-    assert_eq!(p.set_integer(vr::<Plant>("max_substeps"), 1_000_000), OK);
-    assert_eq!(
-        p.set_integer(vr::<Plant>("max_substeps"), 1_000_001),
-        DISCARD
-    );
-    p.assert_logged("max_substeps = 1000001 must lie in [1, 1000000]");
+    assert_eq!(p.set_integer(vr::<Plant>("max_substeps"), 250_000), OK);
+    assert_eq!(p.set_integer(vr::<Plant>("max_substeps"), 250_001), DISCARD);
+    p.assert_logged("max_substeps = 250001 must lie in [1, 250000]");
     assert_eq!(p.set_integer(vr::<Plant>("max_substeps"), 0), DISCARD);
     // max_substep may be tiny, the count stays bounded.
     assert_eq!(p.set_real(vr::<Plant>("max_substep"), 5e-324), OK);
@@ -325,8 +322,8 @@ fn closed_loop(
             && tilt <= lim.tilt_max + 1e-9
             && o.tau.iter().zip(lim.torque_max).all(|(t, m)| t.abs() <= m);
         trace.within_limits &= finite && inside;
-        for i in 0..3 {
-            let e = (r.pos[i] - y[i]).abs();
+        for (ri, yi) in r.pos.iter().zip(&y) {
+            let e = (ri - yi).abs();
             if t >= settle {
                 trace.max_error = trace.max_error.max(e);
             }
@@ -387,4 +384,49 @@ fn a_huge_reference_step_keeps_the_commands_inside_the_limits() {
             assert!(t.within_limits, "{kind:?} {size}: tilt {}", t.max_tilt_cmd);
         }
     }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Found by the fuzzer (src/bin/fuzz-fmi.rs).
+// ---------------------------------------------------------------------------------------------
+
+/// Fuzz finding: outputs read before initialization had finished (in initializationMode, or in
+/// error after a failed call) were computed from start values not validated yet; a negative
+/// torque limit made `f64::clamp` panic (fmi2Fatal, the instance lost). The start values are
+/// now applied first, and an invalid one is an fmi2Error naming it.
+#[test]
+fn outputs_before_initialization_never_use_invalid_start_values() {
+    let tau = vr::<Controller>("limits.torque_max_x");
+    let thrust = vr::<Controller>("thrust");
+    // In error, after a failed call in instantiated.
+    let c = Fmu::new::<Controller>();
+    assert_eq!(c.set_real(tau, -6.5e-60), OK);
+    assert_eq!(c.set_real(thrust, 1.0), ERROR, "an output cannot be set");
+    let (s, _) = c.get_real(thrust);
+    assert_eq!(s, ERROR);
+    c.assert_logged("invalid start values: limits.torque_max_x = -0.0000");
+    unsafe { assert_eq!(fmi2Reset(c.c), OK, "error, not fatal") };
+    // In initialization mode.
+    let c = Fmu::new::<Controller>();
+    assert_eq!(c.set_real(tau, -1.0), OK);
+    unsafe { assert_eq!(fmi2EnterInitializationMode(c.c), OK) };
+    assert_eq!(c.get_real(thrust).0, ERROR);
+    c.assert_logged("limits.torque_max_x = -1 must be finite and > 0");
+    // A valid start value set in initialization mode is used by the outputs read there.
+    let c = Fmu::new::<Controller>();
+    unsafe { assert_eq!(fmi2EnterInitializationMode(c.c), OK) };
+    assert_eq!(c.set_real(vr::<Controller>("limits.thrust_min"), 25.0), OK);
+    assert_eq!(c.real(thrust), 25.0);
+}
+
+/// Fuzz finding: only outputs were checked for finiteness when read; a calculated parameter
+/// could overflow (the test integrator's two_k = 2k with k = 1e308) and be returned as inf with
+/// fmi2OK. Every Real read is now checked.
+#[test]
+fn no_variable_is_read_as_non_finite() {
+    let f = Fmu::initialized::<Integrator>();
+    assert_eq!(f.set_real(Integrator::VR_K, 1e308), OK);
+    let (s, _) = f.get_real(Integrator::VR_TWO_K);
+    assert_eq!(s, ERROR);
+    f.assert_logged("calculatedParameter two_k is not finite (inf)");
 }

@@ -243,6 +243,7 @@ impl Instance {
         self.slave.reset();
         self.ctx.time = 0.0;
         self.ctx.stale = true;
+        self.ctx.validated = false;
         self.ctx.state = State::Instantiated;
         Status::Ok
     }

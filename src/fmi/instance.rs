@@ -22,6 +22,9 @@ pub(crate) struct Ctx {
     pub time: f64,
     /// Inputs or parameters changed (or a step was taken) since outputs were last computed.
     pub stale: bool,
+    /// The model's parameters have passed `apply_parameters` since they were last set before
+    /// initialization (outputs are only computed from validated parameters).
+    pub validated: bool,
     /// The FMI function being executed, for log messages.
     pub func: &'static str,
     pub logger: Logger,
@@ -33,6 +36,7 @@ impl Ctx {
             state: State::Instantiated,
             time: 0.0,
             stale: true,
+            validated: false,
             func: "",
             logger,
         }
@@ -235,6 +239,19 @@ fn mismatch<M>(ctx: &Ctx, var: &Variable<M>, expected: &str) -> Status {
 impl<M: Model> ModelSlave<M> {
     fn refresh_outputs(&mut self, ctx: &mut Ctx) -> Status {
         if ctx.stale {
+            // Start values set before initialization are not validated yet (outputs may be
+            // read in initializationMode, and in error after a failed call): apply them as
+            // fmi2ExitInitializationMode does (idempotent), so no output is computed from an
+            // invalid parameter (a negative torque limit made a clamp panic: fmi2Fatal).
+            if !ctx.validated {
+                if let Err(e) = self.model.apply_parameters() {
+                    return ctx.report(
+                        Status::Error,
+                        format_args!("cannot compute outputs, invalid start values: {e}"),
+                    );
+                }
+                ctx.validated = true;
+            }
             if let Err(e) = self.model.update_outputs() {
                 return ctx.report(Status::Error, format_args!("computing outputs failed: {e}"));
             }
@@ -260,10 +277,16 @@ impl<M: Model> ModelSlave<M> {
                 return mismatch(ctx, var, T::NAME);
             };
             let v = get(&self.model);
-            if !v.is_finite() && var.causality == Causality::Output {
+            // Never hand out a non-finite value, whatever the causality (a calculated parameter
+            // can overflow; a forged FMU state can hold NaN anywhere).
+            if !v.is_finite() {
                 return ctx.report(
                     Status::Error,
-                    format_args!("output {} is not finite ({v})", var.name),
+                    format_args!(
+                        "{} {} is not finite ({v})",
+                        causality_name(var.causality),
+                        var.name
+                    ),
                 );
             }
             *o = v.to_c();
@@ -328,6 +351,9 @@ impl<M: Model> ModelSlave<M> {
                 });
             } else {
                 ctx.stale = true;
+                if var.causality == Causality::Parameter {
+                    ctx.validated = false;
+                }
             }
             set(&mut self.model, v);
         }
@@ -405,7 +431,10 @@ impl<M: Model> Slave for ModelSlave<M> {
     fn exit_initialization_mode(&mut self, ctx: &mut Ctx) -> Status {
         ctx.stale = true;
         match self.model.apply_parameters() {
-            Ok(()) => Status::Ok,
+            Ok(()) => {
+                ctx.validated = true;
+                Status::Ok
+            }
             Err(e) => ctx.report(Status::Error, format_args!("invalid start values: {e}")),
         }
     }
@@ -511,7 +540,8 @@ impl<M: Model> Slave for ModelSlave<M> {
         let before_init = |st: State| matches!(st, State::Instantiated | State::InitializationMode);
         if before_init(target) {
             self.model.clone_from(&s.model);
-            ctx.stale = s.stale;
+            ctx.stale = true;
+            ctx.validated = false;
         } else {
             let mut applied = s.model.clone();
             if let Err(e) = applied.apply_parameters() {
@@ -527,6 +557,7 @@ impl<M: Model> Slave for ModelSlave<M> {
                 self.model.clone_from(&s.model);
                 ctx.stale = s.stale;
             }
+            ctx.validated = true;
         }
         ctx.time = s.time;
         ctx.state = target;

@@ -7,7 +7,7 @@ use std::sync::OnceLock;
 use serde::{Deserialize, Serialize};
 
 use super::model_error;
-use super::table::Table;
+use super::table::{Table, Variables};
 use crate::fmi::model::{Dependencies, Model, ModelError, Variability, Variable};
 use quadcore::InputMode;
 
@@ -48,7 +48,7 @@ macro_rules! state_variable {
 }
 
 #[rustfmt::skip]
-fn table() -> Vec<Variable<Plant>> {
+fn table() -> Variables<Plant> {
     let mut t = Table::<Plant>::default();
     input!(t, "thrust", "N", "total thrust f (input_mode 1)"; core.input.force_torque[0]);
     input!(t, "tau_x", "N.m", "roll torque (input_mode 1)"; core.input.force_torque[1]);
@@ -113,7 +113,7 @@ fn table() -> Vec<Variable<Plant>> {
     state_variable!(init t, 9, "init.phi_dot", "rad/s", "roll rate");
     state_variable!(init t, 10, "init.theta_dot", "rad/s", "pitch rate");
     state_variable!(init t, 11, "init.psi_dot", "rad/s", "yaw rate");
-    integer!(t, "max_substeps", tunable, "most RK4 sub-steps one fmi2DoStep may take, 1 to 1000000: a step needing more (h > max_substeps*max_substep) is refused with fmi2Error, so every call returns in bounded time"; core.params.max_substeps);
+    integer!(t, "max_substeps", tunable, "most RK4 sub-steps one fmi2DoStep may take, 1 to 250000: a step needing more (h > max_substeps*max_substep) is refused with fmi2Error, so every call returns in bounded time"; core.params.max_substeps);
     t.finish()
 }
 
@@ -124,8 +124,8 @@ impl Model for Plant {
         disturbance inputs and an optional X-configuration rotor mixer";
 
     fn variables() -> &'static [Variable<Self>] {
-        static TABLE: OnceLock<Vec<Variable<Plant>>> = OnceLock::new();
-        TABLE.get_or_init(table)
+        static TABLE: OnceLock<Variables<Plant>> = OnceLock::new();
+        TABLE.get_or_init(table).as_slice()
     }
 
     fn apply_parameters(&mut self) -> Result<(), ModelError> {

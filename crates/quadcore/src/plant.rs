@@ -98,8 +98,9 @@ impl Default for PlantParams {
     }
 }
 
-/// The largest `max_substeps` accepted (about 0.1 s of RK4 on a desktop core).
-pub const MAX_SUBSTEPS_LIMIT: i32 = 1_000_000;
+/// The largest `max_substeps` accepted: about 0.1 s of RK4 on one desktop core (so a step
+/// stays well under 1 s on a loaded machine).
+pub const MAX_SUBSTEPS_LIMIT: i32 = 250_000;
 
 /// The names of the initial-state parameters, in state order (the FMU's `init.*`).
 pub const INITIAL_NAMES: [&str; 12] = [
@@ -169,7 +170,7 @@ impl PlantParams {
             return Err(ParamError::new(
                 "max_substeps",
                 f64::from(self.max_substeps),
-                Rule::Range("[1, 1000000]"),
+                Rule::Range("[1, 250000]"),
             ));
         }
         for (name, v) in INITIAL_NAMES.iter().zip(self.initial) {
@@ -477,8 +478,8 @@ mod tests {
         for _ in 0..49 {
             assert_eq!(p.step(1e-3), Ok(()));
         }
-        for i in 0..4 {
-            assert!((p.state[12 + i] - cmd[i]).abs() < 1e-6, "{:?}", p.state);
+        for (i, w) in cmd.iter().enumerate() {
+            assert!((p.state[12 + i] - w).abs() < 1e-6, "{:?}", p.state);
         }
         assert!(p.state.iter().all(|v| v.is_finite()));
     }
