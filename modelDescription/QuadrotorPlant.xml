@@ -241,7 +241,7 @@
     <ScalarVariable name="init.psi_dot" valueReference="60" description="initial yaw rate" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="max_substeps" valueReference="61" description="most RK4 sub-steps one fmi2DoStep may take, 1 to 1000000: a step needing more (h &gt; max_substeps*max_substep) is refused with fmi2Error, so every call returns in bounded time" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="max_substeps" valueReference="61" description="most RK4 sub-steps one fmi2DoStep may take, 1 to 250000: a step needing more (h &gt; max_substeps*max_substep) is refused with fmi2Error, so every call returns in bounded time" causality="parameter" variability="tunable" initial="exact">
       <Integer start="100000"/>
     </ScalarVariable>
   </ModelVariables>
