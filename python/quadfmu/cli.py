@@ -1,15 +1,20 @@
 """Command line: ``python -m quadfmu run|paper|crosscheck|tune`` (one run, Table 3, fmpy vs
 quadsim, SPEC §9 tuning on Dask).
 
-Errors the user can cause (unknown variable, refused value, missing FMU) end with a one-line
-message on stderr and exit status 2, never a traceback.
+Errors the user can cause (unknown variable, refused value, a missing, corrupt or wrong-model
+FMU, a bad option, an unwritable output directory) end with a one-line message on stderr and exit
+status 2, never a traceback, and leave no result files of the failed command behind (each file is
+written atomically; the files of a command that fails part-way are removed). Set
+``QUADFMU_TRACEBACK=1`` to see the traceback of an unexpected error.
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import subprocess
 import sys
+import zipfile
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import replace
 from pathlib import Path
@@ -21,7 +26,7 @@ from .gains import Gains, gains_path, load_gains
 from .metrics import compute_metrics
 from .names import CONTROLLER_LABELS, CONTROLLERS, LOOP_FMU, PAPER_ISE
 from .paths import default_fmu_dir, fmu_paths, repo_root
-from .results import RunResult, dumps, write_csv, write_json
+from .results import RunResult, dumps, remove_files, write_csv, write_json
 from .scenarios import SCENARIOS
 from .simulation import ParamChange, RunConfig, run, versions
 
@@ -110,10 +115,19 @@ def _common(parser: argparse.ArgumentParser) -> None:
                              "paper-table2, ...) to the controller it names (repeatable)")
 
 
+class _Parser(argparse.ArgumentParser):
+    """argparse with a one-line error (``quadfmu: error: ...``, exit 2) instead of the usage."""
+
+    def error(self, message: str) -> None:  # type: ignore[override]
+        text = " ".join(message.split())
+        print(f"quadfmu: error: {self.prog.split()[-1]}: {text} (see --help)", file=sys.stderr)
+        raise SystemExit(EXIT_ERROR)
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The argparse parser of ``python -m quadfmu``."""
-    parser = argparse.ArgumentParser(prog="quadfmu", description=__doc__.splitlines()[0])
-    sub = parser.add_subparsers(dest="command", required=True)
+    parser = _Parser(prog="quadfmu", description=__doc__.splitlines()[0])
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
     run_p = sub.add_parser("run", help="one closed-loop run")
     run_p.add_argument("--controller", type=controller_id, default=None,
                        help="cgnftsmc|nftsmc|pdeso|pid or 1-4 (default: the gains file's, "
@@ -237,17 +251,30 @@ def document(result: RunResult) -> dict[str, Any]:
     }
 
 
+def _run_files(out: Path, stem: str) -> list[Path]:
+    """Every file :func:`_write_run` may write for ``stem`` (to remove after a failure)."""
+    kinds = ("trajectory", "errors", "controls", "eso")
+    return [out / f"{stem}.json", out / f"{stem}.csv", *(out / f"{stem}_{k}.png" for k in kinds)]
+
+
 def _write_run(result: RunResult, doc: dict[str, Any], out: Path, stem: str, plots: bool,
                csv: bool) -> list[str]:
-    """Write CSV, JSON and figures of one run; return the file names."""
-    files = [str(write_json(doc, out / f"{stem}.json"))]
-    if csv:
-        files.append(str(write_csv(result, out / f"{stem}.csv")))
-    if plots:
-        from .plots import plot_run
+    """Write CSV, JSON and figures of one run; return the file names. Each file is complete or
+    absent; if one cannot be written, those already written are removed."""
+    files = [str(out / f"{stem}.json")]
+    try:
+        if csv:
+            files.append(str(write_csv(result, out / f"{stem}.csv")))
+        if plots:
+            from .plots import plot_run
 
-        title = f"{CONTROLLER_LABELS[result.settings['controller']]} — {result.settings['scenario']}"
-        files += [str(p) for p in plot_run(result, out, stem, title)]
+            title = (f"{CONTROLLER_LABELS[result.settings['controller']]} — "
+                     f"{result.settings['scenario']}")
+            files += [str(p) for p in plot_run(result, out, stem, title)]
+        write_json(doc, out / f"{stem}.json")  # last: its presence means the run's files are all there
+    except BaseException:
+        remove_files(files)
+        raise
     return files
 
 
@@ -316,10 +343,24 @@ def cmd_paper(args: argparse.Namespace) -> int:
     Table 2 gains and for the tuned sets (or for ``--gains``)."""
     out = args.out if args.out is not None else repo_root() / "results" / "paper"
     plots, csv = not args.no_plots, not args.no_csv
+    written: list[Path] = [out / "summary.json"]
+    try:
+        return _paper(args, out, plots, csv, written)
+    except BaseException:
+        remove_files(written)  # no partial comparison left behind as if complete
+        raise
+
+
+def _paper(args: argparse.Namespace, out: Path, plots: bool, csv: bool,
+           written: list[Path]) -> int:
+    """The body of :func:`cmd_paper`; ``written`` collects every file it may write."""
     summary: dict[str, Any] = {"sets": {}}
     for set_name, gains in _paper_sets(args).items():
         configs = [_config(args, c, "paper", gains=gains) for c in (1, 2, 3, 4)]
         set_out = str(out / set_name)
+        for c in configs:
+            written += _run_files(out / set_name, controller_key(c.controller))
+        written.append(out / f"comparison_{set_name}.png")
         if args.jobs > 1:  # progress bars of parallel workers would overwrite each other
             configs = [replace(c, progress=False) for c in configs]
             with ProcessPoolExecutor(max_workers=args.jobs) as pool:
@@ -477,7 +518,10 @@ COMMANDS = {"report": cmd_report, "run": cmd_run, "paper": cmd_paper, "crosschec
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point; returns the exit status."""
-    args = build_parser().parse_args(argv)
+    try:
+        args = build_parser().parse_args(argv)
+    except SystemExit as exit_:
+        return int(exit_.code or 0)
     try:
         return COMMANDS[args.command](args)
     except subprocess.CalledProcessError as err:
@@ -485,10 +529,26 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"quadfmu: error: {err.cmd[0]} failed with exit status {err.returncode}: {detail}",
               file=sys.stderr)
         return EXIT_ERROR
-    except (QuadFmuError, FileNotFoundError, ValueError) as err:
+    except (QuadFmuError, ValueError) as err:
         message = " ".join(str(err).split())
         print(f"quadfmu: error: {message}", file=sys.stderr)
+        return EXIT_ERROR
+    except zipfile.BadZipFile as err:
+        print(f"quadfmu: error: not a valid FMU (zip archive): {' '.join(str(err).split())}",
+              file=sys.stderr)
+        return EXIT_ERROR
+    except OSError as err:  # missing FMU, unwritable output directory, library that will not load
+        where = f" {err.filename}" if getattr(err, "filename", None) else ""
+        reason = err.strerror or " ".join(str(err).split())
+        print(f"quadfmu: error: {reason}:{where}" if where else f"quadfmu: error: {reason}",
+              file=sys.stderr)
         return EXIT_ERROR
     except KeyboardInterrupt:
         print("quadfmu: interrupted", file=sys.stderr)
         return 130
+    except Exception as err:  # noqa: BLE001 - the contract: one line, never a traceback
+        if os.environ.get("QUADFMU_TRACEBACK"):
+            raise
+        message = " ".join(str(err).split())
+        print(f"quadfmu: error: {type(err).__name__}: {message}", file=sys.stderr)
+        return EXIT_ERROR

@@ -14,6 +14,10 @@ class QuadFmuError(Exception):
     """Base class of every error this package reports to the user."""
 
 
+class FmuFileError(QuadFmuError):
+    """A file that is missing, not an FMU, the wrong model, or whose binary will not load."""
+
+
 class ParameterError(QuadFmuError):
     """An assignment names an unknown/ambiguous variable or carries an unparsable value."""
 

@@ -30,7 +30,7 @@ from fmpy.fmi2 import (
 )
 from fmpy.model_description import ModelDescription
 
-from .errors import FmuError, ParameterError
+from .errors import FmuError, FmuFileError, ParameterError
 
 T = TypeVar("T")
 
@@ -85,12 +85,32 @@ class LogCollector:
         self.messages.clear()
 
 
-def controller_variables(path: Path) -> Mapping[str, Variable]:
-    """The variable table of an FMU file (read from its modelDescription.xml)."""
+def read_description(path: Path, expected: str | None = None) -> ModelDescription:
+    """The model description of the FMU file ``path``, checked: a co-simulation FMU and, with
+    ``expected``, of that model (modelIdentifier). A missing file, a file that is not an FMU
+    (not a zip, truncated, no valid modelDescription.xml) or the wrong model is an
+    :class:`FmuFileError` naming the file."""
     path = Path(path)
     if not path.is_file():
-        raise FileNotFoundError(f"FMU not found: {path}")
-    return variable_table(fmpy.read_model_description(str(path)))
+        raise FmuFileError(f"FMU not found: {path}")
+    try:
+        md = fmpy.read_model_description(str(path))
+    except Exception as err:  # noqa: BLE001 - zipfile, XML and fmpy's own errors alike
+        reason = " ".join(str(err).split()) or type(err).__name__
+        raise FmuFileError(f"{path} is not a valid FMU: {reason}") from None
+    if md.coSimulation is None:
+        raise FmuFileError(f"{path} has no co-simulation interface")
+    found = md.coSimulation.modelIdentifier
+    if expected is not None and found != expected:
+        raise FmuFileError(f"{path} holds the model {found}, not {expected}")
+    return md
+
+
+def controller_variables(path: Path) -> Mapping[str, Variable]:
+    """The variable table of the controller FMU file (read from its modelDescription.xml)."""
+    from .names import CONTROLLER_FMU
+
+    return variable_table(read_description(path, CONTROLLER_FMU))
 
 
 def _decode(value: bytes | str | None) -> str:
@@ -161,16 +181,14 @@ def _router() -> _LogRouter:
 class FmuInstance:
     """An extracted and instantiated FMU (use as a context manager)."""
 
-    def __init__(self, path: Path, instance_name: str, logging_on: bool = False) -> None:
-        """Read the model description of ``path``; ``logging_on`` enables every log category."""
+    def __init__(self, path: Path, instance_name: str, logging_on: bool = False,
+                 expected: str | None = None) -> None:
+        """Read the model description of ``path`` (of model ``expected`` if given);
+        ``logging_on`` enables every log category."""
         self.path = Path(path)
-        if not self.path.is_file():
-            raise FileNotFoundError(f"FMU not found: {self.path}")
         self.instance_name = instance_name
         self.logging_on = logging_on
-        self.model_description: ModelDescription = fmpy.read_model_description(str(self.path))
-        if self.model_description.coSimulation is None:
-            raise ValueError(f"{self.path} has no co-simulation interface")
+        self.model_description: ModelDescription = read_description(self.path, expected)
         self.variables = variable_table(self.model_description)
         self.log = LogCollector()
         self._fmi_instance_name = _router().register(instance_name, self.log)
@@ -184,13 +202,17 @@ class FmuInstance:
     def __enter__(self) -> "FmuInstance":
         self._unzip_dir = tempfile.mkdtemp(prefix=f"quadfmu-{self.instance_name}-")
         try:
-            fmpy.extract(str(self.path), unzipdir=self._unzip_dir)
-            slave = FMU2Slave(
-                guid=self.model_description.guid,
-                modelIdentifier=self.model_description.coSimulation.modelIdentifier,
-                unzipDirectory=self._unzip_dir,
-                instanceName=self._fmi_instance_name,
-            )
+            try:
+                fmpy.extract(str(self.path), unzipdir=self._unzip_dir)
+                slave = FMU2Slave(
+                    guid=self.model_description.guid,
+                    modelIdentifier=self.model_description.coSimulation.modelIdentifier,
+                    unzipDirectory=self._unzip_dir,
+                    instanceName=self._fmi_instance_name,
+                )
+            except Exception as err:  # noqa: BLE001 - a broken archive or a missing binary
+                reason = " ".join(str(err).split()) or type(err).__name__
+                raise FmuFileError(f"{self.path}: cannot load the FMU: {reason}") from None
             self._instantiate(slave)
         except BaseException:
             shutil.rmtree(self._unzip_dir, ignore_errors=True)

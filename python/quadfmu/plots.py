@@ -14,7 +14,7 @@ import numpy as np  # noqa: E402
 
 from .metrics import tracking_error  # noqa: E402
 from .names import CHANNELS, COMMAND, CONTROLLER_LABELS, ESO_DIST, TRUE_LUMPED  # noqa: E402
-from .results import RunResult  # noqa: E402
+from .results import RunResult, atomic_path, remove_files  # noqa: E402
 
 #: Plot at most this many points per line (the log may hold 40 000 rows or more).
 MAX_POINTS = 4000
@@ -28,12 +28,14 @@ def _stride(n: int) -> int:
 
 
 def _save(fig: plt.Figure, path: Path) -> Path:
-    """Save and close a figure."""
+    """Save (atomically: complete or absent) and close a figure."""
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    try:
+        with atomic_path(path) as tmp:
+            fig.tight_layout()
+            fig.savefig(tmp, dpi=110, format=path.suffix.lstrip(".") or "png")
+    finally:
+        plt.close(fig)
     return path
 
 
@@ -140,9 +142,12 @@ def _ise_bars(ax: plt.Axes, ise: Mapping[int, Sequence[float]],
 def plot_run(result: RunResult, out_dir: Path, stem: str, title: str = "") -> list[Path]:
     """All single-run figures, as ``<stem>_<kind>.png`` in ``out_dir``."""
     out_dir = Path(out_dir)
-    return [
-        plot_trajectory(result, out_dir / f"{stem}_trajectory.png", title),
-        plot_errors(result, out_dir / f"{stem}_errors.png", title),
-        plot_controls(result, out_dir / f"{stem}_controls.png", title),
-        plot_eso(result, out_dir / f"{stem}_eso.png", title),
-    ]
+    done: list[Path] = []
+    try:
+        for kind, plot in (("trajectory", plot_trajectory), ("errors", plot_errors),
+                           ("controls", plot_controls), ("eso", plot_eso)):
+            done.append(plot(result, out_dir / f"{stem}_{kind}.png", title))
+    except BaseException:
+        remove_files(done)  # no partial set of figures left behind
+        raise
+    return done

@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import json
 import math
+import os
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Sequence
+from typing import Any, Iterator, Sequence
 
 import numpy as np
 
@@ -56,11 +58,36 @@ class RunResult:
         return self.data.shape[0]
 
 
-def write_csv(result: RunResult, path: Path, fmt: str = "%.12g") -> Path:
-    """Write the log as CSV with a header line (one row per step)."""
+@contextlib.contextmanager
+def atomic_path(path: Path) -> Iterator[Path]:
+    """A temporary sibling of ``path`` to write; renamed to ``path`` only if the block succeeds.
+
+    So a result file is either complete or absent, never half written (a failed or interrupted
+    write removes the temporary file).
+    """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    np.savetxt(path, result.data, delimiter=",", fmt=fmt, header=",".join(result.columns), comments="")
+    tmp = path.with_name(f".{path.stem}.partial-{os.getpid()}{path.suffix}")
+    try:
+        yield tmp
+        os.replace(tmp, path)
+    finally:
+        tmp.unlink(missing_ok=True)
+
+
+def remove_files(paths: Sequence[Path | str]) -> None:
+    """Remove result files (of a run that failed part-way); missing ones are ignored."""
+    for p in paths:
+        with contextlib.suppress(OSError):
+            Path(p).unlink(missing_ok=True)
+
+
+def write_csv(result: RunResult, path: Path, fmt: str = "%.12g") -> Path:
+    """Write the log as CSV with a header line (one row per step), atomically."""
+    path = Path(path)
+    with atomic_path(path) as tmp:
+        np.savetxt(tmp, result.data, delimiter=",", fmt=fmt, header=",".join(result.columns),
+                   comments="")
     return path
 
 
@@ -102,8 +129,9 @@ def dumps(document: dict[str, Any]) -> str:
 
 
 def write_json(document: dict[str, Any], path: Path) -> Path:
-    """Write a results document as JSON."""
+    """Write a results document as JSON, atomically."""
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(dumps(document) + "\n")
+    text = dumps(document) + "\n"
+    with atomic_path(path) as tmp:
+        tmp.write_text(text)
     return path

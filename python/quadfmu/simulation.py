@@ -37,9 +37,11 @@ from .errors import FmuError, ParameterError
 from .fmu import FmuInstance, Variable
 from .metrics import true_lumped_disturbance
 from .names import (
+    CONTROLLER_FMU,
     CONTROLLER_INPUTS,
     CONTROLLER_OUTPUTS,
     DISTURBANCE,
+    PLANT_FMU,
     PLANT_INPUTS,
     PLANT_OUTPUTS,
     PLANT_PARAMETERS,
@@ -181,8 +183,9 @@ class CoSimulation:
         self.stop = float(config.stop if config.stop is not None else self.scenario.stop)
         self.n_steps = number_of_steps(self.stop, self.h)
         controller_path, plant_path = fmu_paths(config.fmu_dir)
-        self.controller = FmuInstance(controller_path, "controller", config.logging_on)
-        self.plant = FmuInstance(plant_path, "plant", config.logging_on)
+        self.controller = FmuInstance(controller_path, "controller", config.logging_on,
+                                      expected=CONTROLLER_FMU)
+        self.plant = FmuInstance(plant_path, "plant", config.logging_on, expected=PLANT_FMU)
         self.tables = {"controller": self.controller.variables, "plant": self.plant.variables}
         self.assignments = self._initial_assignments()
         self.changes = self._resolve_changes()
