@@ -93,6 +93,9 @@ struct Stats {
     slow_calls: u64,
     max_call: Duration,
     max_call_name: &'static str,
+    /// The same on the calling thread's CPU clock (insensitive to a loaded machine).
+    max_cpu: Duration,
+    max_cpu_name: &'static str,
     /// (model, function, status, the shape of the message logged): a cheap proxy for the
     /// paths taken, error paths included.
     coverage: Coverage,
@@ -225,17 +228,23 @@ impl Harness<'_> {
         if self.trace {
             eprintln!("  model {} {name}", self.current_model);
         }
+        let cpu0 = thread_cpu_time();
         let r = f();
+        let cpu = thread_cpu_time().saturating_sub(cpu0);
         let took = start.elapsed();
         self.watch.started_ns.store(0, Ordering::SeqCst);
         self.stats.calls += 1;
+        if cpu > self.stats.max_cpu {
+            self.stats.max_cpu = cpu;
+            self.stats.max_cpu_name = name;
+        }
         if took > self.stats.max_call {
             self.stats.max_call = took;
             self.stats.max_call_name = name;
         }
         if took > SLOW {
             self.stats.slow_calls += 1;
-            eprintln!("fuzz-fmi: slow call {name}: {took:?}");
+            eprintln!("fuzz-fmi: slow call {name}: {took:?} (CPU {cpu:?})");
         }
         r
     }
@@ -1454,20 +1463,24 @@ fn main() {
         if start.elapsed() > next_report {
             next_report += Duration::from_secs(60);
             eprintln!(
-                "fuzz-fmi: {:.0} s, {} inputs, {} calls, coverage {}, longest call {:?} ({})",
+                "fuzz-fmi: {:.0} s, {} inputs, {} calls, coverage {}, longest call {:?} ({}), \
+                 most CPU {:?} ({})",
                 start.elapsed().as_secs_f64(),
                 stats.inputs,
                 stats.calls,
                 stats.coverage.len(),
                 stats.max_call,
-                stats.max_call_name
+                stats.max_call_name,
+                stats.max_cpu,
+                stats.max_cpu_name
             );
         }
     }
     let _ = std::fs::remove_file(current);
     println!(
         "fuzz-fmi: {} inputs ({} seeds, {added} new), {} FMI calls in {:.1} s, coverage {} \
-         (model, function, status) combinations, longest call {:.3} ms ({}), {} calls over 1 s",
+         (model, function, status, reason) combinations, longest call {:.3} ms wall ({}), \
+         {:.3} ms CPU ({}), {} calls over 1 s",
         stats.inputs,
         seeds,
         stats.calls,
@@ -1475,9 +1488,25 @@ fn main() {
         stats.coverage.len(),
         stats.max_call.as_secs_f64() * 1e3,
         stats.max_call_name,
+        stats.max_cpu.as_secs_f64() * 1e3,
+        stats.max_cpu_name,
         stats.slow_calls,
     );
     std::process::exit(report_panics(&panics));
+}
+
+/// CPU time of the calling thread.
+fn thread_cpu_time() -> Duration {
+    let mut ts = libc::timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
+    // SAFETY: `ts` is a valid, writable timespec; CLOCK_THREAD_CPUTIME_ID needs nothing else.
+    let r = unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts) };
+    if r != 0 {
+        return Duration::ZERO;
+    }
+    Duration::new(ts.tv_sec as u64, ts.tv_nsec as u32)
 }
 
 /// Write to `out` a small subset of the corpus with the same coverage (greedy set cover,
