@@ -10,7 +10,7 @@ use core::fmt;
 use serde::{Deserialize, Serialize};
 
 use super::log::Logger;
-use super::model::{Access, Causality, Model, Variability, Variable};
+use super::model::{schema_hash, Access, Causality, Model, Variability, Variable};
 use super::serial::{self, SerialError};
 use super::state::{State, Status};
 use super::types::{fmi2Boolean, fmi2Integer};
@@ -22,6 +22,9 @@ pub(crate) struct Ctx {
     pub time: f64,
     /// Inputs or parameters changed (or a step was taken) since outputs were last computed.
     pub stale: bool,
+    /// The model's parameters have passed `apply_parameters` since they were last set before
+    /// initialization (outputs are only computed from validated parameters).
+    pub validated: bool,
     /// The FMI function being executed, for log messages.
     pub func: &'static str,
     pub logger: Logger,
@@ -33,6 +36,7 @@ impl Ctx {
             state: State::Instantiated,
             time: 0.0,
             stale: true,
+            validated: false,
             func: "",
             logger,
         }
@@ -235,6 +239,19 @@ fn mismatch<M>(ctx: &Ctx, var: &Variable<M>, expected: &str) -> Status {
 impl<M: Model> ModelSlave<M> {
     fn refresh_outputs(&mut self, ctx: &mut Ctx) -> Status {
         if ctx.stale {
+            // Start values set before initialization are not validated yet (outputs may be
+            // read in initializationMode, and in error after a failed call): apply them as
+            // fmi2ExitInitializationMode does (idempotent), so no output is computed from an
+            // invalid parameter (a negative torque limit made a clamp panic: fmi2Fatal).
+            if !ctx.validated {
+                if let Err(e) = self.model.apply_parameters() {
+                    return ctx.report(
+                        Status::Error,
+                        format_args!("cannot compute outputs, invalid start values: {e}"),
+                    );
+                }
+                ctx.validated = true;
+            }
             if let Err(e) = self.model.update_outputs() {
                 return ctx.report(Status::Error, format_args!("computing outputs failed: {e}"));
             }
@@ -260,10 +277,16 @@ impl<M: Model> ModelSlave<M> {
                 return mismatch(ctx, var, T::NAME);
             };
             let v = get(&self.model);
-            if !v.is_finite() && var.causality == Causality::Output {
+            // Never hand out a non-finite value, whatever the causality (a calculated parameter
+            // can overflow; a forged FMU state can hold NaN anywhere).
+            if !v.is_finite() {
                 return ctx.report(
                     Status::Error,
-                    format_args!("output {} is not finite ({v})", var.name),
+                    format_args!(
+                        "{} {} is not finite ({v})",
+                        causality_name(var.causality),
+                        var.name
+                    ),
                 );
             }
             *o = v.to_c();
@@ -273,8 +296,10 @@ impl<M: Model> ModelSlave<M> {
 
     /// Set `values` at `vr`. A call is one transaction for the parameters it changes while
     /// stepping: they are validated together once (so `x.p` and `x.q` can change together), and
-    /// if the model refuses the combination every one of them is restored (`fmi2Discard`). A call
-    /// that fails with `fmi2Error` part-way also restores the parameters it had changed.
+    /// if the model refuses the combination the model is put back exactly as it was before the
+    /// call's parameters were stored, derived quantities included (`fmi2Discard`). A call that
+    /// fails with `fmi2Error` part-way also restores the parameters it had changed. Inputs stored
+    /// by the call stay stored.
     fn set<T: Scalar>(&mut self, ctx: &mut Ctx, vr: &[u32], values: &[T::C]) -> Status {
         let mut worst = Status::Ok;
         // Parameters changed while stepping. Allocated only when a
@@ -315,7 +340,6 @@ impl<M: Model> ModelSlave<M> {
                 ));
                 continue;
             }
-            ctx.stale = true;
             let validate = var.causality == Causality::Parameter
                 && !matches!(ctx.state, State::Instantiated | State::InitializationMode);
             if validate {
@@ -325,15 +349,27 @@ impl<M: Model> ModelSlave<M> {
                     old: get(&self.model),
                     new: v,
                 });
+            } else {
+                ctx.stale = true;
+                if var.causality == Causality::Parameter {
+                    ctx.validated = false;
+                }
             }
             set(&mut self.model, v);
         }
         if undo.is_empty() {
             return worst;
         }
+        // The setters only store values; derived quantities change in `apply_parameters`
+        // alone. This copy (no heap: the models are plain values) holds them as they were.
+        let before = self.model.clone();
         match self.model.apply_parameters() {
-            Ok(()) => worst,
+            Ok(()) => {
+                ctx.stale = true;
+                worst
+            }
             Err(e) => {
+                self.model = before;
                 let status = self.rollback(&undo, Status::Discard);
                 let list = |f: &dyn Fn(&Undo<M, T>) -> String| {
                     undo.iter().map(f).collect::<Vec<_>>().join(", ")
@@ -346,34 +382,21 @@ impl<M: Model> ModelSlave<M> {
                 } else {
                     ("values", " (refused together)")
                 };
-                let failed = if status == Status::Error {
-                    "; restoring the old values failed too"
-                } else {
-                    ""
-                };
                 worst.max(ctx.report(
                     status,
-                    format_args!(
-                        "{names}: {value} {new} refused{restore}, {old} kept: {e}{failed}"
-                    ),
+                    format_args!("{names}: {value} {new} refused{restore}, {old} kept: {e}"),
                 ))
             }
         }
     }
 
-    /// Put back the parameters in `undo` (newest first) and re-apply them; `status`, or
-    /// `fmi2Error` if the model refuses even the old values.
+    /// Put back the old values of the parameters in `undo` (newest first); `status`. The
+    /// derived quantities were not touched since the call began, so nothing is re-applied.
     fn rollback<T: Scalar>(&mut self, undo: &[Undo<M, T>], status: Status) -> Status {
-        if undo.is_empty() {
-            return status;
-        }
         for u in undo.iter().rev() {
             (u.set)(&mut self.model, u.old);
         }
-        match self.model.apply_parameters() {
-            Ok(()) => status,
-            Err(_) => Status::Error,
-        }
+        status
     }
 
     fn snap(&self, ctx: &Ctx) -> Snapshot<M> {
@@ -408,7 +431,10 @@ impl<M: Model> Slave for ModelSlave<M> {
     fn exit_initialization_mode(&mut self, ctx: &mut Ctx) -> Status {
         ctx.stale = true;
         match self.model.apply_parameters() {
-            Ok(()) => Status::Ok,
+            Ok(()) => {
+                ctx.validated = true;
+                Status::Ok
+            }
             Err(e) => ctx.report(Status::Error, format_args!("invalid start values: {e}")),
         }
     }
@@ -484,14 +510,57 @@ impl<M: Model> Slave for ModelSlave<M> {
         }
     }
 
+    /// Restore semantics: the model's values and the FMU time come from the state; the
+    /// lifecycle state stays what it is (a state taken before initialization can be set while
+    /// stepping and the other way round), except in `error`, where a restore is the standard's
+    /// way to go on and brings back the lifecycle state the snapshot was taken in. Set into a
+    /// stepping state, the snapshot's parameters are validated first (refused with `fmi2Error`
+    /// and the model unchanged if invalid); a snapshot taken before initialization is then
+    /// applied as `fmi2ExitInitializationMode` would.
     fn restore(&mut self, ctx: &mut Ctx, state: &FmuState) -> Status {
         let Some(s) = state.0.downcast_ref::<Snapshot<M>>() else {
             return Self::foreign(ctx);
         };
-        self.model.clone_from(&s.model);
+        if !super::state::GET_FMU_STATE.allowed_in(s.state) {
+            // Only a forged serialized state can claim one (fatal, stepInProgress).
+            return ctx.report(
+                Status::Error,
+                format_args!(
+                    "the FMU state claims lifecycle state {:?}, which no fmi2GetFMUstate \
+                     records; not restored",
+                    s.state
+                ),
+            );
+        }
+        let target = if ctx.state == State::Error {
+            s.state
+        } else {
+            ctx.state
+        };
+        let before_init = |st: State| matches!(st, State::Instantiated | State::InitializationMode);
+        if before_init(target) {
+            self.model.clone_from(&s.model);
+            ctx.stale = true;
+            ctx.validated = false;
+        } else {
+            let mut applied = s.model.clone();
+            if let Err(e) = applied.apply_parameters() {
+                return ctx.report(
+                    Status::Error,
+                    format_args!("the FMU state holds invalid parameters, not restored: {e}"),
+                );
+            }
+            if before_init(s.state) {
+                self.model = applied;
+                ctx.stale = true;
+            } else {
+                self.model.clone_from(&s.model);
+                ctx.stale = s.stale;
+            }
+            ctx.validated = true;
+        }
         ctx.time = s.time;
-        ctx.state = s.state;
-        ctx.stale = s.stale;
+        ctx.state = target;
         Status::Ok
     }
 
@@ -500,7 +569,7 @@ impl<M: Model> Slave for ModelSlave<M> {
             return Err(Self::foreign(ctx));
         };
         match postcard::to_allocvec(s) {
-            Ok(payload) => Ok(serial::encode(M::GUID, &payload)),
+            Ok(payload) => Ok(serial::encode(M::GUID, schema_hash::<M>(), &payload)),
             Err(e) => Err(ctx.report(
                 Status::Error,
                 format_args!("serializing the state failed: {e}"),
@@ -509,7 +578,7 @@ impl<M: Model> Slave for ModelSlave<M> {
     }
 
     fn deserialize(&self, ctx: &Ctx, bytes: &[u8]) -> Result<Box<dyn Any>, Status> {
-        let decoded = serial::decode(M::GUID, bytes).and_then(|payload| {
+        let decoded = serial::decode(M::GUID, schema_hash::<M>(), bytes).and_then(|payload| {
             match postcard::take_from_bytes::<Snapshot<M>>(payload) {
                 Ok((s, [])) => Ok(s),
                 Ok((_, rest)) => Err(SerialError::Payload(format!(

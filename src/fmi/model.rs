@@ -101,8 +101,10 @@ pub trait Model: Default + Clone + Serialize + DeserializeOwned + 'static {
     fn variables() -> &'static [Variable<Self>];
 
     /// Validate every parameter and rebuild derived quantities. Called at
-    /// `fmi2ExitInitializationMode` (error → `fmi2Error`) and after a tunable parameter is set
-    /// while stepping (error → the glue restores the old value and returns `fmi2Discard`).
+    /// `fmi2ExitInitializationMode` (error → `fmi2Error`), after a tunable parameter is set
+    /// while stepping (error → the glue puts the model back as it was before the call and
+    /// returns `fmi2Discard`) and on a copy of a restored FMU state. Setters only store values:
+    /// derived quantities change here alone. Every variable an error names is in the table.
     fn apply_parameters(&mut self) -> Result<(), ModelError>;
 
     /// Recompute outputs from the current inputs and state (direct feedthrough). The glue calls it
@@ -115,4 +117,25 @@ pub trait Model: Default + Clone + Serialize + DeserializeOwned + 'static {
     /// `fmi2SetupExperiment`'s `startTime` (the first communication point), for models whose
     /// outputs are functions of time. `fmi2Reset` starts again from `M::default()` at t = 0.
     fn setup_experiment(&mut self, _start_time: f64) {}
+}
+
+/// A fingerprint of `M`'s variable table: CRC-32 of the model identifier and, per variable, its
+/// value reference, name, type, causality, variability and unit. A serialized FMU state carries
+/// it, so a state written by a build with another variable table is refused.
+pub fn schema_hash<M: Model>() -> u32 {
+    let mut h = crc32fast::Hasher::new();
+    h.update(M::MODEL_IDENTIFIER.as_bytes());
+    for v in M::variables() {
+        let kind: u8 = match v.access {
+            Access::Real { .. } => b'R',
+            Access::Integer { .. } => b'I',
+            Access::Boolean { .. } => b'B',
+        };
+        h.update(&v.vr.to_le_bytes());
+        h.update(v.name.as_bytes());
+        h.update(&[0, kind, v.causality as u8, v.variability as u8]);
+        h.update(v.unit.unwrap_or("").as_bytes());
+        h.update(&[0]);
+    }
+    h.finalize()
 }
