@@ -243,3 +243,31 @@ fn a_state_from_another_variable_table_is_refused() {
     assert!(st.is_null());
     g.assert_logged("another variable table");
 }
+
+/// A forged serialized state (valid checksum) claiming a lifecycle state no fmi2GetFMUstate
+/// records (fatal, stepInProgress) is refused when set, even in `error`, where a restore brings
+/// back the snapshot's lifecycle state.
+#[test]
+fn a_forged_lifecycle_state_is_refused() {
+    let mut f = Fmu::initialized::<Integrator>();
+    let s = get_state(&f);
+    let mut buf = serialize(&f, s);
+    free(&f, s);
+    // The payload ends with the glue's lifecycle state (an enum index) and the stale flag.
+    let at = buf.len() - 4 - 2;
+    assert_eq!(buf[at], 2, "stepComplete is variant 2");
+    for forged in [3u8, 8] {
+        buf[at] = forged; // stepInProgress, fatal
+        let n = buf.len() - 4;
+        let crc = crc32fast::hash(&buf[..n]).to_le_bytes();
+        buf[n..].copy_from_slice(&crc);
+        let (r, st) = deserialize(&f, &buf);
+        assert_eq!(r, OK, "the buffer itself is well formed");
+        assert_eq!(f.do_step(5.0, H), ERROR, "into error");
+        unsafe { assert_eq!(fmi2SetFMUstate(f.c, st), ERROR) };
+        f.assert_logged("which no fmi2GetFMUstate records");
+        free(&f, st);
+    }
+    assert_eq!(f.step(H), ERROR, "still in error, not fatal: reset works");
+    unsafe { assert_eq!(fmi2Reset(f.c), OK) };
+}
