@@ -106,11 +106,10 @@ def read_description(path: Path, expected: str | None = None) -> ModelDescriptio
     return md
 
 
-def controller_variables(path: Path) -> Mapping[str, Variable]:
-    """The variable table of the controller FMU file (read from its modelDescription.xml)."""
-    from .names import CONTROLLER_FMU
-
-    return variable_table(read_description(path, CONTROLLER_FMU))
+def controller_variables(path: Path, expected: str | None = None) -> Mapping[str, Variable]:
+    """The variable table of an FMU file (read from its modelDescription.xml; of model
+    ``expected`` if given), any FMU despite the name."""
+    return variable_table(read_description(path, expected))
 
 
 def _decode(value: bytes | str | None) -> str:
