@@ -8,40 +8,13 @@ use quadcore::sim::{run_paper, RunOptions};
 use quadcore::{ControllerParams, PlantParams};
 use quadrotor_fmu::models::{Controller, Plant};
 
-fn vr<M: Model>(name: &str) -> u32 {
-    M::variables()
-        .iter()
-        .find(|v| v.name == name)
-        .unwrap_or_else(|| panic!("no variable {name}"))
-        .vr
-}
-
-fn vrs<M: Model>(names: &[&str]) -> Vec<u32> {
-    names.iter().map(|n| vr::<M>(n)).collect()
-}
-
-const POSE: [&str; 12] = [
-    "x",
-    "y",
-    "z",
-    "phi",
-    "theta",
-    "psi",
-    "vx",
-    "vy",
-    "vz",
-    "phi_dot",
-    "theta_dot",
-    "psi_dot",
-];
-
 /// Plant → controller → plant at each communication point, as fmpy's loop does.
 fn fmu_loop(steps: usize) -> Vec<[f64; 12]> {
     let mut ctrl = Fmu::initialized::<Controller>();
     let mut plant = Fmu::initialized::<Plant>();
-    let plant_out = vrs::<Plant>(&POSE);
+    let plant_out = vrs::<Plant>(&POSE_AND_RATES);
     let mut ctrl_in = vrs::<Controller>(&["x_ref", "y_ref", "z_ref", "psi_ref"]);
-    ctrl_in.extend(vrs::<Controller>(&POSE));
+    ctrl_in.extend(vrs::<Controller>(&POSE_AND_RATES));
     let ctrl_out = vrs::<Controller>(&["thrust", "tau_x", "tau_y", "tau_z"]);
     let mut plant_in = vrs::<Plant>(&["thrust", "tau_x", "tau_y", "tau_z"]);
     plant_in.extend(vrs::<Plant>(&[

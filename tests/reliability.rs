@@ -11,14 +11,6 @@ use quadcore::{Plant as CorePlant, PlantParams};
 use quadrotor_fmu::fmi::model::{Access, Causality};
 use quadrotor_fmu::models::{Controller, Plant, Scenario};
 
-fn vr<M: Model>(name: &str) -> u32 {
-    M::variables()
-        .iter()
-        .find(|v| v.name == name)
-        .unwrap_or_else(|| panic!("no variable {name}"))
-        .vr
-}
-
 /// The variable an error message names: the text before the first ": " or " = ".
 fn named(message: &str) -> &str {
     let end = [message.find(": "), message.find(" = ")]

@@ -10,18 +10,6 @@ use quadcore::sim::{run_paper, RunOptions};
 use quadcore::{ControllerParams, PlantParams};
 use quadrotor_fmu::models::{Controller, Plant, Scenario};
 
-fn vr<M: Model>(name: &str) -> u32 {
-    M::variables()
-        .iter()
-        .find(|v| v.name == name)
-        .unwrap_or_else(|| panic!("no variable {name}"))
-        .vr
-}
-
-fn vrs<M: Model>(names: &[&str]) -> Vec<u32> {
-    names.iter().map(|n| vr::<M>(n)).collect()
-}
-
 const POSE: [&str; 6] = ["x", "y", "z", "phi", "theta", "psi"];
 const COMMAND: [&str; 4] = ["thrust", "tau_x", "tau_y", "tau_z"];
 const PROFILE: [&str; 10] = [

@@ -12,33 +12,6 @@ const THREADS: usize = 4;
 const PER_THREAD: usize = 3;
 const STEPS: usize = 5000;
 
-fn vr<M: Model>(name: &str) -> u32 {
-    M::variables()
-        .iter()
-        .find(|v| v.name == name)
-        .unwrap_or_else(|| panic!("no variable {name}"))
-        .vr
-}
-
-fn vrs<M: Model>(names: &[&str]) -> Vec<u32> {
-    names.iter().map(|n| vr::<M>(n)).collect()
-}
-
-const POSE: [&str; 12] = [
-    "x",
-    "y",
-    "z",
-    "phi",
-    "theta",
-    "psi",
-    "vx",
-    "vy",
-    "vz",
-    "phi_dot",
-    "theta_dot",
-    "psi_dot",
-];
-
 /// One closed loop, advanced a step at a time so that several can be interleaved.
 struct Loop {
     scenario: Fmu,
@@ -83,7 +56,7 @@ impl Loop {
 
     fn step(&mut self) {
         let h = 1e-3;
-        let pose = get(&self.plant, &vrs::<Plant>(&POSE));
+        let pose = get(&self.plant, &vrs::<Plant>(&POSE_AND_RATES));
         let refs = get(
             &self.scenario,
             &vrs::<Scenario>(&["x_ref", "y_ref", "z_ref", "psi_ref"]),
@@ -95,7 +68,7 @@ impl Loop {
         let mut c_in = refs;
         c_in.extend_from_slice(&pose);
         let mut names = vec!["x_ref", "y_ref", "z_ref", "psi_ref"];
-        names.extend(POSE);
+        names.extend(POSE_AND_RATES);
         set(&self.ctrl, &vrs::<Controller>(&names), &c_in);
         let u = get(
             &self.ctrl,

@@ -150,3 +150,33 @@ impl Drop for Fmu {
         unsafe { fmi2FreeInstance(self.c) };
     }
 }
+
+/// The value reference of variable `name` of model `M` (panics naming a missing one).
+pub fn vr<M: Model>(name: &str) -> u32 {
+    M::variables()
+        .iter()
+        .find(|v| v.name == name)
+        .unwrap_or_else(|| panic!("no variable {name}"))
+        .vr
+}
+
+/// The value references of `names`, in order.
+pub fn vrs<M: Model>(names: &[&str]) -> Vec<u32> {
+    names.iter().map(|n| vr::<M>(n)).collect()
+}
+
+/// The plant's pose and rates, in its output order (the controller's measurement inputs).
+pub const POSE_AND_RATES: [&str; 12] = [
+    "x",
+    "y",
+    "z",
+    "phi",
+    "theta",
+    "psi",
+    "vx",
+    "vy",
+    "vz",
+    "phi_dot",
+    "theta_dot",
+    "psi_dot",
+];
