@@ -128,6 +128,24 @@ struct Harness<'a> {
     trace: bool,
 }
 
+/// `n` values drawn one after the other with `draw`.
+fn draws<T>(
+    u: &mut Unstructured,
+    n: usize,
+    draw: fn(&mut Unstructured) -> ArbResult<T>,
+) -> ArbResult<Vec<T>> {
+    (0..n).map(|_| draw(u)).collect()
+}
+
+/// The slice's pointer, or NULL (to pass a NULL array with n > 0).
+fn ptr_or_null<T>(v: &[T], null: bool) -> *const T {
+    if null {
+        std::ptr::null()
+    } else {
+        v.as_ptr()
+    }
+}
+
 fn special_f64(u: &mut Unstructured) -> ArbResult<f64> {
     const SPECIAL: [f64; 22] = [
         0.0,
@@ -605,37 +623,19 @@ impl Harness<'_> {
         }
         let n = vr.len();
         let n_arg = n;
-        let vp = if null_vr {
-            std::ptr::null()
-        } else {
-            vr.as_ptr()
-        };
+        let vp = ptr_or_null(&vr, null_vr);
         let before = if n == 1 { self.fingerprint(i) } else { None };
         let s = match which {
             0..=5 => {
-                let mut vals = Vec::with_capacity(n.max(1));
-                for _ in 0..n.max(1) {
-                    vals.push(special_f64(u)?);
-                }
-                let p = if null_val {
-                    std::ptr::null()
-                } else {
-                    vals.as_ptr()
-                };
+                let vals = draws(u, n.max(1), special_f64)?;
+                let p = ptr_or_null(&vals, null_val);
                 // SAFETY: every pointer passed is NULL or valid for the length passed, and
                 // every instance and FMU state is live (the harness's invariant).
                 self.status("fmi2SetReal", || unsafe { fmi2SetReal(c, vp, n_arg, p) })
             }
             6 | 7 => {
-                let mut vals = Vec::with_capacity(n.max(1));
-                for _ in 0..n.max(1) {
-                    vals.push(special_i32(u)?);
-                }
-                let p = if null_val {
-                    std::ptr::null()
-                } else {
-                    vals.as_ptr()
-                };
+                let vals = draws(u, n.max(1), special_i32)?;
+                let p = ptr_or_null(&vals, null_val);
                 // SAFETY: every pointer passed is NULL or valid for the length passed, and
                 // every instance and FMU state is live (the harness's invariant).
                 self.status("fmi2SetInteger", || unsafe {
@@ -643,15 +643,8 @@ impl Harness<'_> {
                 })
             }
             8 => {
-                let mut vals = Vec::with_capacity(n.max(1));
-                for _ in 0..n.max(1) {
-                    vals.push(special_bool(u)?);
-                }
-                let p = if null_val {
-                    std::ptr::null()
-                } else {
-                    vals.as_ptr()
-                };
+                let vals = draws(u, n.max(1), special_bool)?;
+                let p = ptr_or_null(&vals, null_val);
                 // SAFETY: every pointer passed is NULL or valid for the length passed, and
                 // every instance and FMU state is live (the harness's invariant).
                 self.status("fmi2SetBoolean", || unsafe {
@@ -661,11 +654,7 @@ impl Harness<'_> {
             _ => {
                 let texts = [c"".as_ptr(), c"%s%n".as_ptr(), std::ptr::null()];
                 let vals: Vec<*const c_char> = (0..n.max(1)).map(|k| texts[k % 3]).collect();
-                let p = if null_val {
-                    std::ptr::null()
-                } else {
-                    vals.as_ptr()
-                };
+                let p = ptr_or_null(&vals, null_val);
                 // SAFETY: every pointer passed is NULL or valid for the length passed, and
                 // every instance and FMU state is live (the harness's invariant).
                 self.status("fmi2SetString", || unsafe {
