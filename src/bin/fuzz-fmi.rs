@@ -1369,13 +1369,16 @@ fn main() {
             }
         }));
     }
-    let models = vec![
+    #[allow(unused_mut)]
+    let mut models = vec![
         info::<Controller>(),
         info::<Plant>(),
         info::<Scenario>(),
         info::<Integrator>(),
         info::<Echo>(),
     ];
+    #[cfg(feature = "bench-models")]
+    models.push(info::<quadrotor_fmu::models::passthrough::Passthrough>());
     assert_eq!(models.len(), all_models().count(), "a model is missing");
     {
         let watch = Arc::clone(&watch);

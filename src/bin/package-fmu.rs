@@ -1,6 +1,7 @@
 //! Packages every exported model into `<out>/<modelIdentifier>.fmu` (deterministic zip).
 //!
-//! Usage: `package-fmu --linux64 <lib.so> --win64 <lib.dll> --out <dir>` (see `./build-fmu`).
+//! Usage: `package-fmu --linux64 <lib.so> --win64 <lib.dll> --out <dir>` (see `./build-fmu`);
+//! `--bench-models` packages only the benchmark floor `Passthrough` instead (`make bench`).
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -12,6 +13,18 @@ fn run() -> Result<(), String> {
     let mut models: Vec<&'static quadrotor_fmu::fmi::ModelEntry> =
         quadrotor_fmu::MODELS.iter().collect();
     while let Some(a) = args.next() {
+        if a == "--bench-models" {
+            // Only the benchmark floor (`make bench`); needs `--features bench-models`.
+            #[cfg(feature = "bench-models")]
+            {
+                models = quadrotor_fmu::models::passthrough::BENCH_MODELS
+                    .iter()
+                    .collect();
+                continue;
+            }
+            #[cfg(not(feature = "bench-models"))]
+            return Err("--bench-models needs --features bench-models".to_owned());
+        }
         if a == "--test-models" {
             // Only for checking the glue with fmpy; needs `--features test-models`.
             #[cfg(feature = "test-models")]

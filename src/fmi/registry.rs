@@ -55,9 +55,22 @@ macro_rules! export_fmus {
 }
 
 /// Every model `fmi2Instantiate` can create: the shipped ones and, with the `test-models`
-/// feature, the test models.
+/// feature, the test models, with `bench-models` the benchmark floor (`Passthrough`).
 pub fn all_models() -> impl Iterator<Item = &'static ModelEntry> {
-    crate::MODELS.iter().chain(test_models().iter())
+    crate::MODELS
+        .iter()
+        .chain(test_models().iter())
+        .chain(bench_models().iter())
+}
+
+#[cfg(feature = "bench-models")]
+fn bench_models() -> &'static [ModelEntry] {
+    crate::models::passthrough::BENCH_MODELS
+}
+
+#[cfg(not(feature = "bench-models"))]
+fn bench_models() -> &'static [ModelEntry] {
+    &[]
 }
 
 #[cfg(feature = "test-models")]

@@ -5,6 +5,8 @@
 #[macro_use]
 pub mod table;
 pub mod controller;
+#[cfg(feature = "bench-models")]
+pub mod passthrough;
 pub mod plant;
 pub mod scenario;
 
