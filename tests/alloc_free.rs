@@ -1,0 +1,209 @@
+//! The per-step path allocates nothing: `fmi2SetReal`, `fmi2GetReal` and `fmi2DoStep` of every
+//! shipped model (and the benchmark floor `Passthrough`), in every mode that changes the code
+//! path, counted by a global allocator that counts the calls made on the current thread.
+
+#[path = "../benches/support/mod.rs"]
+mod support;
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+
+use quadrotor_fmu::fmi::model::Model;
+use quadrotor_fmu::models::passthrough::Passthrough;
+use quadrotor_fmu::models::{Controller, Plant, Scenario};
+use support::*;
+
+struct Counting;
+
+thread_local! {
+    static CALLS: Cell<u64> = const { Cell::new(0) };
+}
+
+fn count() {
+    // `try_with`: the slot may be gone while the thread is being torn down.
+    let _ = CALLS.try_with(|c| c.set(c.get() + 1));
+}
+
+// SAFETY: forwards to the system allocator; counting touches no heap.
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        count();
+        // SAFETY: the caller's contract, forwarded.
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn alloc_zeroed(&self, layout: Layout) -> *mut u8 {
+        count();
+        // SAFETY: the caller's contract, forwarded.
+        unsafe { System.alloc_zeroed(layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        count();
+        // SAFETY: the caller's contract, forwarded.
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        // SAFETY: the caller's contract, forwarded.
+        unsafe { System.dealloc(ptr, layout) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+/// Allocations made by `f` on this thread.
+fn allocations(f: impl FnOnce()) -> u64 {
+    let before = CALLS.with(Cell::get);
+    f();
+    CALLS.with(Cell::get) - before
+}
+
+const H: f64 = 1e-3;
+const STEPS: usize = 2000;
+
+/// `STEPS` steps of `inst`: set `inputs` to `values(k)`, get every Real output, step.
+fn steps<M: Model>(inst: &mut Inst, inputs: &[u32], values: impl Fn(usize, &mut [f64])) -> u64 {
+    let outputs = real_outputs::<M>();
+    let mut vin = vec![0.0; inputs.len()];
+    let mut vout = vec![0.0; outputs.len()];
+    // Warm-up outside the count (nothing lazy is expected, but the count should not depend on it).
+    values(0, &mut vin);
+    inst.set(inputs, &vin);
+    inst.get(&outputs, &mut vout);
+    inst.step(H);
+    allocations(|| {
+        for k in 1..STEPS {
+            values(k, &mut vin);
+            inst.set(inputs, &vin);
+            inst.get(&outputs, &mut vout);
+            inst.step(H);
+            // Outputs read after the step too (the zero-order hold path).
+            inst.get(&outputs, &mut vout);
+        }
+    })
+}
+
+/// Inputs of a controller: the paper reference and a pose near it.
+fn controller_inputs(k: usize, v: &mut [f64]) {
+    let t = k as f64 * H;
+    let r = quadcore::scenario::paper_reference(t);
+    v[..3].copy_from_slice(&r.pos);
+    v[3] = r.psi;
+    for (i, x) in v.iter_mut().enumerate().skip(10) {
+        *x = 0.01 * (t + i as f64).sin();
+    }
+    v[7..10].copy_from_slice(&[0.01 * t.sin(), -0.01 * t.cos(), 0.5 * t.sin()]);
+    v[4..7].copy_from_slice(&[r.pos[0] - 0.01, r.pos[1], r.pos[2] - 0.02]);
+}
+
+#[test]
+fn the_counter_counts() {
+    let n = allocations(|| {
+        let v: Vec<u64> = Vec::with_capacity(3);
+        std::hint::black_box(v);
+    });
+    assert_eq!(n, 1);
+    // ... and sees what the library allocates behind the C API (an FMU state is boxed).
+    let c = controller_fmu(1, false);
+    let mut state = None;
+    let n = allocations(|| state = Some(c.save()));
+    assert!(n > 0, "fmi2GetFMUstate allocated nothing?");
+    c.free_state(state.expect("saved"));
+}
+
+#[test]
+fn controller_steps_allocate_nothing() {
+    let vin = vrs::<Controller, 16>(&CONTROLLER_INPUTS);
+    for logging_on in [false, true] {
+        for kind in 1..=4 {
+            let mut c = controller_fmu(kind, logging_on);
+            let n = steps::<Controller>(&mut c, &vin, controller_inputs);
+            assert_eq!(
+                n, 0,
+                "controller {kind}, logging {logging_on}: {n} allocations"
+            );
+        }
+        // Saturation-aware allocation with a motor-lag estimate: another code path.
+        let mut c = Inst::ready::<Controller>(logging_on, |i| {
+            i.set_boolean(vr::<Controller>("allocation"), true);
+            i.set(&[vr::<Controller>("motor_tau")], &[0.0125]);
+        });
+        let n = steps::<Controller>(&mut c, &vin, controller_inputs);
+        assert_eq!(n, 0, "controller with allocation: {n} allocations");
+    }
+}
+
+#[test]
+fn plant_steps_allocate_nothing() {
+    let vin = vrs::<Plant, 14>(&PLANT_INPUTS);
+    let hover = (2.0f64 * 9.81 / (4.0 * 8e-6)).sqrt();
+    let inputs = |k: usize, v: &mut [f64]| {
+        let t = k as f64 * H;
+        v[0] = 19.62 + 0.1 * t.sin();
+        v[1..4].copy_from_slice(&[0.01 * t.cos(), -0.01 * t.sin(), 0.0]);
+        v[4..8].copy_from_slice(&[hover + 1.0, hover - 1.0, hover + 1.0, hover - 1.0]);
+        v[8..].copy_from_slice(&quadcore::scenario::paper_disturbance(t));
+    };
+    for logging_on in [false, true] {
+        for (mode, motor_tau, substep) in [
+            (1, 0.0, 1e-3),
+            (1, 0.0, 1e-4),
+            (2, 0.0, 1e-3),
+            (2, 0.02, 5e-4),
+        ] {
+            let mut p = Inst::ready::<Plant>(logging_on, |i| {
+                i.set_integer(vr::<Plant>("input_mode"), mode);
+                i.set(
+                    &[vr::<Plant>("motor_tau"), vr::<Plant>("max_substep")],
+                    &[motor_tau, substep],
+                );
+            });
+            let n = steps::<Plant>(&mut p, &vin, inputs);
+            assert_eq!(n, 0, "plant mode {mode} tau {motor_tau}: {n} allocations");
+        }
+    }
+}
+
+#[test]
+fn scenario_steps_allocate_nothing() {
+    let vin = vrs::<Scenario, 10>(&SCENARIO_INPUTS);
+    let inputs = |k: usize, v: &mut [f64]| {
+        let t = k as f64 * H;
+        for (i, x) in v.iter_mut().enumerate() {
+            *x = (t * (i + 1) as f64).sin();
+        }
+    };
+    for logging_on in [false, true] {
+        for code in 1..=5 {
+            let mut s = Inst::ready::<Scenario>(logging_on, |i| {
+                i.set_integer(vr::<Scenario>("scenario"), code)
+            });
+            let n = steps::<Scenario>(&mut s, &vin, inputs);
+            assert_eq!(n, 0, "scenario {code}: {n} allocations");
+        }
+    }
+}
+
+#[test]
+fn passthrough_steps_allocate_nothing() {
+    let vin: Vec<u32> = (0..16).collect();
+    let mut p = Inst::ready::<Passthrough>(false, |_| {});
+    let n = steps::<Passthrough>(&mut p, &vin, |k, v| v.fill(k as f64));
+    assert_eq!(n, 0, "passthrough: {n} allocations");
+}
+
+#[test]
+fn closed_loops_through_the_c_api_allocate_nothing() {
+    let v = LoopVrs::default();
+    let (mut ctrl, mut plant) = (controller_fmu(1, false), plant_fmu(1e-3, false));
+    let n = allocations(|| {
+        std::hint::black_box(fmi_loop(&mut ctrl, &mut plant, &v, STEPS, H));
+    });
+    assert_eq!(n, 0, "two-FMU loop: {n} allocations");
+    let v3 = Loop3Vrs::default();
+    let mut scen = scenario_fmu(false);
+    let (mut ctrl, mut plant) = (controller_fmu(1, false), plant_fmu(1e-3, false));
+    let n = allocations(|| {
+        std::hint::black_box(fmi_loop3(&mut scen, &mut ctrl, &mut plant, &v3, STEPS, H));
+    });
+    assert_eq!(n, 0, "three-FMU loop: {n} allocations");
+}
