@@ -14,7 +14,7 @@ FUZZ_SECONDS ?= 1200
 FUZZ_SEED    ?= 1
 
 .PHONY: paper test setup toolchain venv fmu embedded lint rust-test python-test xml clean \
-        fuzz-build fuzz-smoke fuzz memcheck
+        fuzz-build fuzz-smoke fuzz memcheck bench bench-fmu
 
 paper: setup fmu
 	$(PY) -m quadfmu paper
@@ -52,9 +52,10 @@ lint:
 
 rust-test:
 	cargo test --workspace --all-features
+	cargo test --all-features --benches  # each native benchmark once, tiny sizes (smoke)
 	cargo build --release --bin quadsim
 
-python-test: venv fmu
+python-test: venv fmu bench-fmu
 	$(PY) -m pytest -q tests/python
 
 # docs/RELIABILITY.md. The stable fuzzer over the exported C API (src/bin/fuzz-fmi.rs), every
@@ -81,6 +82,32 @@ memcheck: fmu
 	  --errors-for-leak-kinds=definite,indirect,possible \
 	  target/fmu_memcheck $(LINUX_SO) 100 200 modelDescription/QuadrotorController.xml \
 	  modelDescription/QuadrotorPlant.xml modelDescription/QuadrotorScenario.xml
+
+# BENCHMARKS.md: native (criterion, BENCH_ROUNDS rounds) and Python benchmarks (interleaved),
+# profiles, then bench/results/*.json, bench/results/summary.md and docs/img/bench_*.png.
+# Not part of `make test` (about 20 minutes); the smoke versions are (cargo test --benches,
+# tests/python/test_bench.py).
+BENCH_DIR    := target/bench
+BENCH_ROUNDS ?= 3
+bench: setup fmu bench-fmu
+	cargo build --release --bin quadsim
+	BENCH_ROUNDS=$(BENCH_ROUNDS) bench/native.sh
+	$(PY) bench/pybench.py
+	$(PY) bench/profile.py
+	$(PY) bench/report.py
+
+# The floor of the Python benchmarks, target/bench/fmu/Passthrough.fmu (feature bench-models),
+# built apart from the shipped binaries and packaged as they are.
+bench-fmu:
+	cargo build --release --lib --features bench-models --target x86_64-unknown-linux-gnu \
+	  --target-dir $(BENCH_DIR)/build
+	cargo build --release --lib --features bench-models --target x86_64-pc-windows-gnu \
+	  --target-dir $(BENCH_DIR)/build
+	cargo run --release --features tools,bench-models --target-dir $(BENCH_DIR)/build \
+	  --bin package-fmu -- --bench-models \
+	  --linux64 $(BENCH_DIR)/build/x86_64-unknown-linux-gnu/release/libquadrotor_fmu.so \
+	  --win64 $(BENCH_DIR)/build/x86_64-pc-windows-gnu/release/quadrotor_fmu.dll \
+	  --out $(BENCH_DIR)/fmu
 
 # Regenerate modelDescription/*.xml from the variable tables.
 xml:

@@ -1,0 +1,420 @@
+#!/usr/bin/env python3
+"""Python benchmarks of issue 11, in one run, variants interleaved (round-robin, the order
+rotated every round), medians reported (BENCHMARKS.md).
+
+Sections (``--only`` picks some):
+
+* ``loop``: one 40 s paper run at h = 1 ms by every route: the fmpy two-FMU loop (the calls of
+  ``quadfmu.simulation.CoSimulation._loop``, call for call, with the same vector lengths) over our
+  FMUs, over two ``Passthrough`` floor FMUs and over the PythonFMU peer; ``quadfmu.run`` (the
+  package: extraction, logging, result); the container ``QuadrotorLoop.fmu`` stepped by fmpy
+  (one 40 s ``fmi2DoStep``); ``quadsim`` (the pure-Rust loop, a process).
+* ``steps``: the fmpy loop (ours, floor) against the number of communication steps, and the
+  container against its communication step (number of ``fmi2DoStep`` calls over 40 s).
+* ``substeps``: the fmpy loop (ours, peer) against the plant's RK4 sub-step count.
+* ``dask``: the tuner's evaluations per second (``sweep.DaskRunner`` over the container
+  evaluator, short horizon) with 1, 2 and 4 workers (the machine has 2 cores).
+
+``--quick`` runs every section on tiny sizes (the smoke test, tests/python/test_bench.py).
+Needs ``target/fmu`` (``./build-fmu``), ``target/bench/fmu/Passthrough.fmu`` (``make bench-fmu``)
+and builds the peer FMUs with ``pythonfmu build`` into ``target/bench/fmu``.
+
+    .venv/bin/python bench/pybench.py [--quick] [--repeat 5] [--out bench/results/python.json]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import platform
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from ctypes import c_double, c_uint
+from dataclasses import dataclass
+from importlib import metadata
+from pathlib import Path
+from typing import Any, Callable, Sequence
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "python"))
+
+import fmpy  # noqa: E402
+from fmpy.fmi2 import FMU2Slave  # noqa: E402
+
+from quadfmu.names import (  # noqa: E402
+    CONTROLLER_INPUTS, CONTROLLER_OUTPUTS, PLANT_INPUTS, PLANT_OUTPUTS,
+)
+from quadfmu.scenarios import get_scenario  # noqa: E402
+
+FMU_DIR = ROOT / "target" / "fmu"
+BENCH_FMU_DIR = ROOT / "target" / "bench" / "fmu"
+PEER_DIR = ROOT / "bench" / "peer"
+H = 1e-3
+
+# The channels of quadfmu.simulation's loop: names per role, in its order.
+OURS = {
+    "p_out": PLANT_OUTPUTS + ("rotor_1", "rotor_2", "rotor_3", "rotor_4"),  # 16
+    "c_in": CONTROLLER_INPUTS,  # 16
+    "c_out": CONTROLLER_OUTPUTS + ("u_x", "u_y", "u_z"),  # 37
+    "p_in": PLANT_INPUTS,  # 14
+}
+# The same vector lengths on two Passthrough instances (16 inputs u*, 37 outputs y*).
+FLOOR = {
+    "p_out": tuple(f"y{i}" for i in range(16)),
+    "c_in": tuple(f"u{i}" for i in range(16)),
+    "c_out": tuple(f"y{i}" for i in range(37)),
+    "p_in": tuple(f"u{i}" for i in range(14)),
+}
+
+
+# --------------------------------------------------------------------------- FMUs
+class Fmu:
+    """An FMU extracted once; :meth:`slave` makes a fresh instance (library loaded anew)."""
+
+    def __init__(self, path: Path) -> None:
+        self.path = Path(path)
+        if not self.path.is_file():
+            raise SystemExit(f"{self.path} absent (./build-fmu, make bench-fmu)")
+        self.md = fmpy.read_model_description(str(self.path))
+        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.dir = tempfile.mkdtemp(prefix=f"bench-{self.path.stem}-")
+        fmpy.extract(str(self.path), unzipdir=self.dir)
+
+    def slave(self, name: str, reals: dict[str, float] | None = None) -> FMU2Slave:
+        s = FMU2Slave(guid=self.md.guid, unzipDirectory=self.dir, instanceName=name,
+                      modelIdentifier=self.md.coSimulation.modelIdentifier)
+        s.instantiate(loggingOn=False)
+        s.setupExperiment(startTime=0.0)
+        s.enterInitializationMode()
+        for k, v in (reals or {}).items():
+            s.setReal([self.vr[k]], [v])
+        s.exitInitializationMode()
+        return s
+
+    def close(self) -> None:
+        shutil.rmtree(self.dir, ignore_errors=True)
+
+
+class Channel:
+    """Preallocated value references and a ctypes buffer with a numpy view (as simulation.py)."""
+
+    def __init__(self, fmu: Fmu, names: Sequence[str]) -> None:
+        self.n = len(names)
+        self.vrs = (c_uint * self.n)(*(fmu.vr[n] for n in names))
+        self.buffer = (c_double * self.n)()
+        self.values = np.ctypeslib.as_array(self.buffer)
+
+
+def fmpy_loop(ctrl: FMU2Slave, plant: FMU2Slave, ch: dict[str, Channel], ref: np.ndarray,
+              dist: np.ndarray, n: int, h: float) -> tuple[np.ndarray, np.ndarray]:
+    """quadfmu.simulation.CoSimulation._loop, call for call (noise and zero-velocity off)."""
+    plant_log = np.full((n, ch["p_out"].n), np.nan)
+    ctrl_log = np.full((n, ch["c_out"].n), np.nan)
+    p_out, p_in, c_in, c_out = ch["p_out"], ch["p_in"], ch["c_in"], ch["c_out"]
+    p_vals, p_in_vals, c_in_vals, c_vals = p_out.values, p_in.values, c_in.values, c_out.values
+    pc, cc = plant.component, ctrl.component
+    p_get, p_set, p_step = plant.fmi2GetReal, plant.fmi2SetReal, plant.fmi2DoStep
+    c_get, c_set, c_step = ctrl.fmi2GetReal, ctrl.fmi2SetReal, ctrl.fmi2DoStep
+    n_pose_rates = 12
+    zero_velocity, noise = False, None
+    for k in range(n):
+        t = k * h
+        p_get(pc, p_out.vrs, p_out.n, p_out.buffer)
+        c_in_vals[:4] = ref[k]
+        c_in_vals[4:] = p_vals[:n_pose_rates]
+        if zero_velocity:
+            c_in_vals[10:] = 0.0
+        if noise is not None:
+            c_in_vals[4:10] += noise[k]
+        c_set(cc, c_in.vrs, c_in.n, c_in.buffer)
+        c_get(cc, c_out.vrs, c_out.n, c_out.buffer)
+        p_in_vals[:8] = c_vals[:8]
+        p_in_vals[8:] = dist[k]
+        p_set(pc, p_in.vrs, p_in.n, p_in.buffer)
+        plant_log[k] = p_vals
+        ctrl_log[k] = c_vals
+        p_step(pc, t, h, 0)
+        c_step(cc, t, h, 0)
+    return plant_log, ctrl_log
+
+
+@dataclass
+class Pair:
+    """A controller FMU and a plant FMU with the loop's channels."""
+
+    label: str
+    ctrl: Fmu
+    plant: Fmu
+    names: dict[str, tuple[str, ...]]
+
+    def run(self, n: int, plant_reals: dict[str, float] | None = None) -> dict[str, float]:
+        """One run of n steps: {'setup': s, 'loop': s, 'ise_x'..}; instances freed after."""
+        scen = get_scenario("paper")
+        times = np.arange(n) * H
+        ref = np.ascontiguousarray(scen.reference(times))
+        dist = np.ascontiguousarray(scen.disturbance(times))
+        t0 = time.perf_counter()
+        c = self.ctrl.slave("controller")
+        p = self.plant.slave("plant", plant_reals)
+        ch = {"c_in": Channel(self.ctrl, self.names["c_in"]),
+              "c_out": Channel(self.ctrl, self.names["c_out"]),
+              "p_out": Channel(self.plant, self.names["p_out"]),
+              "p_in": Channel(self.plant, self.names["p_in"])}
+        t1 = time.perf_counter()
+        plant_log, _ = fmpy_loop(c, p, ch, ref, dist, n, H)
+        t2 = time.perf_counter()
+        for s in (c, p):
+            s.terminate()
+            s.freeInstance()
+        e = ref[:, :3] - plant_log[:, :3]
+        ise = (e * e).sum(axis=0) * H
+        return {"setup": t1 - t0, "loop": t2 - t1, "ise": [float(v) for v in ise]}
+
+
+def build_peer(out: Path) -> tuple[Path, Path]:
+    """PeerController.fmu and PeerPlant.fmu, built by ``pythonfmu build`` (offline: the
+    binaries come from the pythonfmu wheel)."""
+    out.mkdir(parents=True, exist_ok=True)
+    exe = Path(sys.executable).with_name("pythonfmu")
+    paths = []
+    for script in ("PeerController.py", "PeerPlant.py"):
+        subprocess.run([str(exe), "build", "-f", str(PEER_DIR / script), "-d", str(out)],
+                       check=True, capture_output=True, text=True, cwd=out)
+        paths.append(out / script.replace(".py", ".fmu"))
+    return paths[0], paths[1]
+
+
+# --------------------------------------------------------------------------- measuring
+def interleaved(variants: dict[str, Callable[[], Any]], repeat: int) -> dict[str, list[Any]]:
+    """Each variant once per round, the order rotated every round; the results per variant."""
+    names = list(variants)
+    out: dict[str, list[Any]] = {name: [] for name in names}
+    for r in range(repeat):
+        order = names[r % len(names):] + names[:r % len(names)]
+        for name in order:
+            out[name].append(variants[name]())
+    return out
+
+
+def timed(func: Callable[[], Any]) -> Callable[[], dict[str, Any]]:
+    def wrapper() -> dict[str, Any]:
+        t0 = time.perf_counter()
+        value = func()
+        return {"total": time.perf_counter() - t0, "value": value}
+    return wrapper
+
+
+def summarise(samples: list[dict[str, Any]], key: str) -> dict[str, Any]:
+    values = [s[key] for s in samples]
+    return {"median": statistics.median(values), "min": min(values), "max": max(values),
+            "samples": values}
+
+
+def machine() -> dict[str, Any]:
+    def run(cmd: list[str]) -> str:
+        try:
+            return subprocess.run(cmd, capture_output=True, text=True, timeout=10).stdout
+        except (OSError, subprocess.SubprocessError):
+            return ""
+    lscpu = {}
+    for line in run(["lscpu"]).splitlines():
+        k, _, v = line.partition(":")
+        if k.strip() in ("Model name", "CPU(s)", "Thread(s) per core", "CPU max MHz",
+                         "L2 cache", "L3 cache", "Architecture", "Hypervisor vendor"):
+            lscpu[k.strip()] = v.strip()
+    versions = {"python": platform.python_version()}
+    for pkg in ("fmpy", "numpy", "pythonfmu", "dask", "distributed", "fmu-manipulation-toolbox"):
+        try:
+            versions[pkg] = metadata.version(pkg)
+        except metadata.PackageNotFoundError:
+            versions[pkg] = "absent"
+    return {"lscpu": lscpu, "nproc": os.cpu_count(), "loadavg": list(os.getloadavg()),
+            "uname": platform.platform(), "versions": versions,
+            "tune_running": bool(run(["pgrep", "-f", "quadfmu tune"]).strip())}
+
+
+# --------------------------------------------------------------------------- sections
+def section_loop(pairs: dict[str, Pair], n: int, repeat: int, quick: bool) -> dict[str, Any]:
+    from quadfmu import RunConfig, run
+    from quadfmu.container import LOOP_FMU, LoopEvaluator
+    from quadfmu.paths import default_quadsim
+
+    stop = n * H
+    container = LoopEvaluator(FMU_DIR / f"{LOOP_FMU}.fmu", communication_step=None)
+    quadsim = default_quadsim()
+    variants: dict[str, Callable[[], Any]] = {
+        f"fmpy loop: {label}": (lambda p=pair: p.run(n)) for label, pair in pairs.items()}
+    variants["quadfmu.run (package)"] = timed(
+        lambda: run(RunConfig(fmu_dir=FMU_DIR, controller=1, stop=stop)).data.shape)
+    variants["container (fmpy, one doStep)"] = timed(
+        lambda: container.evaluate({"controller": 1}, "paper", stop)["ise.x"])
+    if quadsim.is_file():
+        variants["quadsim (pure Rust, process)"] = timed(lambda: subprocess.run(
+            [str(quadsim), "--controller", "1", "--stop", str(stop)], check=True,
+            capture_output=True, text=True).stdout.strip())
+    for func in variants.values():  # warm-up: page cache, imports, first dlopen
+        func()
+    raw = interleaved(variants, repeat)
+    container.close()
+    out: dict[str, Any] = {"steps": n, "h": H, "repeat": repeat, "routes": {}}
+    for name, samples in raw.items():
+        if "loop" in samples[0]:
+            entry = {"loop": summarise(samples, "loop"), "setup": summarise(samples, "setup"),
+                     "total": {"median": statistics.median(s["loop"] + s["setup"] for s in samples)},
+                     "ise": samples[-1]["ise"]}
+            entry["per_step_us"] = 1e6 * entry["loop"]["median"] / n
+        else:
+            entry = {"total": summarise(samples, "total"), "value": str(samples[-1]["value"])}
+        out["routes"][name] = entry
+    return out
+
+
+def section_steps(pairs: dict[str, Pair], sizes: list[int], comm_steps: list[float | None],
+                  repeat: int) -> dict[str, Any]:
+    from quadfmu.container import LOOP_FMU, LoopEvaluator
+
+    variants: dict[str, Callable[[], Any]] = {}
+    for label in ("ours", "floor"):
+        for n in sizes:
+            variants[f"{label}/{n}"] = (lambda p=pairs[label], n=n: p.run(n))
+    stop = max(sizes) * H
+    evaluators = {h: LoopEvaluator(FMU_DIR / f"{LOOP_FMU}.fmu", communication_step=h)
+                  for h in comm_steps}
+    for h, ev in evaluators.items():
+        variants[f"container/{h}"] = timed(lambda ev=ev: ev.evaluate({"controller": 1}, "paper", stop))
+    for func in variants.values():
+        func()
+    raw = interleaved(variants, repeat)
+    for ev in evaluators.values():
+        ev.close()
+    out: dict[str, Any] = {"fmpy_loop": {}, "container": {"stop": stop, "points": []}}
+    for label in ("ours", "floor"):
+        pts = [{"steps": n, "loop": statistics.median(s["loop"] for s in raw[f"{label}/{n}"]),
+                "setup": statistics.median(s["setup"] for s in raw[f"{label}/{n}"])} for n in sizes]
+        slope, intercept = np.polyfit([p["steps"] for p in pts], [p["loop"] for p in pts], 1)
+        out["fmpy_loop"][label] = {"points": pts, "per_step_us": 1e6 * slope,
+                                   "intercept_ms": 1e3 * intercept}
+    for h in comm_steps:
+        calls = 1 if h is None else int(round(stop / h))
+        out["container"]["points"].append({
+            "communication_step": h, "calls": calls,
+            "total": statistics.median(s["total"] for s in raw[f"container/{h}"])})
+    return out
+
+
+def section_substeps(pairs: dict[str, Pair], counts: list[int], n_ours: int, n_peer: int,
+                     repeat: int) -> dict[str, Any]:
+    variants: dict[str, Callable[[], Any]] = {}
+    for label, n in (("ours", n_ours), ("peer", n_peer)):
+        if label not in pairs:
+            continue
+        for m in counts:
+            reals = {"max_substep": H / m * (1 + 1e-12)}
+            variants[f"{label}/{m}"] = (lambda p=pairs[label], n=n, r=reals: p.run(n, r))
+    raw = interleaved(variants, repeat)
+    out: dict[str, Any] = {}
+    for label, n in (("ours", n_ours), ("peer", n_peer)):
+        if label not in pairs:
+            continue
+        out[label] = {"steps": n, "points": [
+            {"substeps": m, "per_step_us": 1e6 * statistics.median(s["loop"] for s in raw[f"{label}/{m}"]) / n}
+            for m in counts]}
+    return out
+
+
+def section_dask(workers: list[int], evaluations: int, stop: float, repeat: int) -> dict[str, Any]:
+    from quadfmu.container import LOOP_FMU
+    from quadfmu.sweep import DaskRunner, EvaluatorSpec
+
+    spec = EvaluatorSpec.from_path(FMU_DIR / f"{LOOP_FMU}.fmu", scenario=1, stop=stop)
+    runners, startup = {}, {}
+    for w in workers:
+        t0 = time.perf_counter()
+        runners[w] = DaskRunner(spec, w)
+        startup[w] = time.perf_counter() - t0
+    points = [{"controller": 1} for _ in range(evaluations)]
+
+    def batch(w: int) -> dict[str, Any]:
+        t0 = time.perf_counter()
+        results = list(runners[w].map(points))
+        dt = time.perf_counter() - t0
+        bad = [r for _, r in results if r.get("error") is not None]
+        return {"total": dt, "rate": len(results) / dt, "failed": len(bad)}
+    try:
+        for w in workers:  # warm-up: worker plugins, extraction, first dlopen
+            batch(w)
+        raw = interleaved({str(w): (lambda w=w: batch(w)) for w in workers}, repeat)
+    finally:
+        for r in runners.values():
+            r.close()
+    return {"stop": stop, "evaluations_per_batch": evaluations, "repeat": repeat, "points": [
+        {"workers": w, "startup_s": startup[w], **summarise(raw[str(w)], "rate"),
+         "failed": sum(s["failed"] for s in raw[str(w)])} for w in workers]}
+
+
+# --------------------------------------------------------------------------- main
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--quick", action="store_true", help="tiny sizes (smoke test)")
+    parser.add_argument("--repeat", type=int, default=None, help="rounds per section")
+    parser.add_argument("--only", nargs="*", default=None,
+                        choices=("loop", "steps", "substeps", "dask"))
+    parser.add_argument("--out", type=Path, default=ROOT / "bench" / "results" / "python.json")
+    args = parser.parse_args(argv)
+    quick = args.quick
+    repeat = args.repeat or (2 if quick else 5)
+    sections = args.only or ["loop", "steps", "substeps", "dask"]
+
+    result: dict[str, Any] = {"machine_before": machine(), "quick": quick, "repeat": repeat}
+    peer_dir = Path(tempfile.mkdtemp(prefix="bench-peer-")) if quick else BENCH_FMU_DIR
+    peer_ctrl, peer_plant = build_peer(peer_dir)
+    fmus = {"ctrl": Fmu(FMU_DIR / "QuadrotorController.fmu"),
+            "plant": Fmu(FMU_DIR / "QuadrotorPlant.fmu"),
+            "pass_c": Fmu(BENCH_FMU_DIR / "Passthrough.fmu"),
+            "pass_p": Fmu(BENCH_FMU_DIR / "Passthrough.fmu"),
+            "peer_c": Fmu(peer_ctrl), "peer_p": Fmu(peer_plant)}
+    pairs = {"ours": Pair("ours", fmus["ctrl"], fmus["plant"], OURS),
+             "floor": Pair("floor", fmus["pass_c"], fmus["pass_p"], FLOOR),
+             "peer": Pair("peer", fmus["peer_c"], fmus["peer_p"], OURS)}
+    try:
+        if "loop" in sections:
+            result["loop"] = section_loop(pairs, 200 if quick else 40_000, repeat, quick)
+        if "steps" in sections:
+            sizes = [50, 100, 200] if quick else [1000, 2000, 5000, 10_000, 20_000, 40_000]
+            comm = [0.01, None] if quick else [0.001, 0.01, 0.1, 1.0, None]
+            result["steps"] = section_steps(pairs, sizes, comm, repeat if quick else 3)
+        if "substeps" in sections:
+            counts = [1, 4] if quick else [1, 2, 4, 8, 16, 32, 64]
+            result["substeps"] = section_substeps(
+                pairs, counts, 50 if quick else 10_000, 20 if quick else 1000, repeat if quick else 3)
+        if "dask" in sections:
+            result["dask"] = section_dask([1, 2] if quick else [1, 2, 4], 4 if quick else 48,
+                                          0.2 if quick else 5.0, repeat)
+    finally:
+        for f in fmus.values():
+            f.close()
+        if quick:
+            shutil.rmtree(peer_dir, ignore_errors=True)
+    result["machine_after"] = machine()
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    args.out.write_text(json.dumps(result, indent=1) + "\n")
+    print(f"wrote {args.out}")
+    if "loop" in result:
+        routes = result["loop"]["routes"]
+        for name, r in routes.items():
+            t = r["total"]["median"]
+            extra = f"  {r['per_step_us']:.2f} us/step" if "per_step_us" in r else ""
+            print(f"{name:36s} {1e3 * t:10.1f} ms{extra}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,46 @@
+"""Smoke test of the Python benchmarks (bench/pybench.py --quick): every section on tiny sizes,
+so the benchmark code cannot rot. Timings are not checked (speed is measured by ``make bench``,
+never asserted); what is checked is that every route ran and that the routes that fly the same
+law agree (our FMUs and the PythonFMU peer: the same ISE)."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+PASSTHROUGH = ROOT / "target" / "bench" / "fmu" / "Passthrough.fmu"
+
+
+@pytest.fixture(scope="module")
+def quick(tmp_path_factory, fmu_dir):
+    if not PASSTHROUGH.is_file():
+        pytest.skip(f"{PASSTHROUGH} absent (make bench-fmu)")
+    pytest.importorskip("pythonfmu")
+    out = tmp_path_factory.mktemp("bench") / "python.json"
+    r = subprocess.run([sys.executable, str(ROOT / "bench" / "pybench.py"), "--quick",
+                        "--out", str(out)], capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stderr[-3000:]
+    return json.loads(out.read_text())
+
+
+def test_every_route_ran(quick):
+    routes = quick["loop"]["routes"]
+    for name in ("fmpy loop: ours", "fmpy loop: floor", "fmpy loop: peer",
+                 "quadfmu.run (package)", "container (fmpy, one doStep)"):
+        assert name in routes, name
+        assert routes[name]["total"]["median"] > 0
+    assert quick["steps"]["fmpy_loop"]["ours"]["points"]
+    assert [p["substeps"] for p in quick["substeps"]["ours"]["points"]] == [1, 4]
+    assert [p["workers"] for p in quick["dask"]["points"]] == [1, 2]
+    assert all(p["failed"] == 0 for p in quick["dask"]["points"])
+
+
+def test_the_peer_flies_our_law(quick):
+    routes = quick["loop"]["routes"]
+    ours, peer = routes["fmpy loop: ours"]["ise"], routes["fmpy loop: peer"]["ise"]
+    assert peer == pytest.approx(ours, rel=1e-6, abs=1e-12)
