@@ -93,7 +93,7 @@ bench: setup fmu bench-fmu
 	cargo build --release --bin quadsim
 	BENCH_ROUNDS=$(BENCH_ROUNDS) bench/native.sh
 	$(PY) bench/pybench.py
-	$(PY) bench/profile.py
+	$(PY) bench/profile_loop.py
 	$(PY) bench/report.py
 
 # The floor of the Python benchmarks, target/bench/fmu/Passthrough.fmu (feature bench-models),

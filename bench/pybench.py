@@ -331,33 +331,33 @@ def section_substeps(pairs: dict[str, Pair], counts: list[int], n_ours: int, n_p
 
 
 def section_dask(workers: list[int], evaluations: int, stop: float, repeat: int) -> dict[str, Any]:
+    """Evaluations per second of the tuner's runner. Each (round, worker count) gets a fresh
+    LocalCluster (several clusters alive in one process broke a Dask comm here), warmed up by
+    one batch, then one timed batch; the worker counts alternate within each round."""
     from quadfmu.container import LOOP_FMU
     from quadfmu.sweep import DaskRunner, EvaluatorSpec
 
     spec = EvaluatorSpec.from_path(FMU_DIR / f"{LOOP_FMU}.fmu", scenario=1, stop=stop)
-    runners, startup = {}, {}
-    for w in workers:
-        t0 = time.perf_counter()
-        runners[w] = DaskRunner(spec, w)
-        startup[w] = time.perf_counter() - t0
     points = [{"controller": 1} for _ in range(evaluations)]
 
-    def batch(w: int) -> dict[str, Any]:
+    def one(w: int) -> dict[str, Any]:
         t0 = time.perf_counter()
-        results = list(runners[w].map(points))
-        dt = time.perf_counter() - t0
+        runner = DaskRunner(spec, w)
+        startup = time.perf_counter() - t0
+        try:
+            list(runner.map(points[: 2 * w]))  # warm-up: plugins, extraction, first dlopen
+            t0 = time.perf_counter()
+            results = list(runner.map(points))
+            dt = time.perf_counter() - t0
+        finally:
+            runner.close()
         bad = [r for _, r in results if r.get("error") is not None]
-        return {"total": dt, "rate": len(results) / dt, "failed": len(bad)}
-    try:
-        for w in workers:  # warm-up: worker plugins, extraction, first dlopen
-            batch(w)
-        raw = interleaved({str(w): (lambda w=w: batch(w)) for w in workers}, repeat)
-    finally:
-        for r in runners.values():
-            r.close()
+        return {"total": dt, "rate": len(results) / dt, "failed": len(bad), "startup": startup}
+    raw = interleaved({str(w): (lambda w=w: one(w)) for w in workers}, repeat)
     return {"stop": stop, "evaluations_per_batch": evaluations, "repeat": repeat, "points": [
-        {"workers": w, "startup_s": startup[w], **summarise(raw[str(w)], "rate"),
-         "failed": sum(s["failed"] for s in raw[str(w)])} for w in workers]}
+        {"workers": w, "startup_s": statistics.median(s["startup"] for s in raw[str(w)]),
+         **summarise(raw[str(w)], "rate"), "failed": sum(s["failed"] for s in raw[str(w)])}
+        for w in workers]}
 
 
 # --------------------------------------------------------------------------- main
@@ -373,7 +373,15 @@ def main(argv: Sequence[str] | None = None) -> int:
     repeat = args.repeat or (2 if quick else 5)
     sections = args.only or ["loop", "steps", "substeps", "dask"]
 
-    result: dict[str, Any] = {"machine_before": machine(), "quick": quick, "repeat": repeat}
+    result: dict[str, Any] = {}
+    if args.only and args.out.is_file():  # a partial run updates the sections it ran
+        result = json.loads(args.out.read_text())
+    result.update({"machine_before": machine(), "quick": quick, "repeat": repeat})
+
+    def save() -> None:  # after every section, so an interrupted run keeps what it measured
+        result["machine_after"] = machine()
+        args.out.parent.mkdir(parents=True, exist_ok=True)
+        args.out.write_text(json.dumps(result, indent=1) + "\n")
     peer_dir = Path(tempfile.mkdtemp(prefix="bench-peer-")) if quick else BENCH_FMU_DIR
     peer_ctrl, peer_plant = build_peer(peer_dir)
     fmus = {"ctrl": Fmu(FMU_DIR / "QuadrotorController.fmu"),
@@ -387,25 +395,27 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         if "loop" in sections:
             result["loop"] = section_loop(pairs, 200 if quick else 40_000, repeat, quick)
+            save()
         if "steps" in sections:
             sizes = [50, 100, 200] if quick else [1000, 2000, 5000, 10_000, 20_000, 40_000]
             comm = [0.01, None] if quick else [0.001, 0.01, 0.1, 1.0, None]
             result["steps"] = section_steps(pairs, sizes, comm, repeat if quick else 3)
+            save()
         if "substeps" in sections:
             counts = [1, 4] if quick else [1, 2, 4, 8, 16, 32, 64]
             result["substeps"] = section_substeps(
                 pairs, counts, 50 if quick else 10_000, 20 if quick else 1000, repeat if quick else 3)
+            save()
         if "dask" in sections:
             result["dask"] = section_dask([1, 2] if quick else [1, 2, 4], 4 if quick else 48,
-                                          0.2 if quick else 5.0, repeat)
+                                          0.2 if quick else 5.0, 2 if quick else 3)
+            save()
     finally:
         for f in fmus.values():
             f.close()
         if quick:
             shutil.rmtree(peer_dir, ignore_errors=True)
-    result["machine_after"] = machine()
-    args.out.parent.mkdir(parents=True, exist_ok=True)
-    args.out.write_text(json.dumps(result, indent=1) + "\n")
+    save()
     print(f"wrote {args.out}")
     if "loop" in result:
         routes = result["loop"]["routes"]

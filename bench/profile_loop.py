@@ -8,7 +8,7 @@ PythonFMU peer:
   our FMU library, fmpy's Python wrappers, ctypes/libffi, numpy, the loop's own lines, and for
   the peer its model code and the PythonFMU wrapper.
 
-    .venv/bin/python bench/profile.py [--steps 20000]
+    .venv/bin/python bench/profile_loop.py [--steps 20000]
 """
 
 from __future__ import annotations
@@ -68,7 +68,7 @@ def pyspy(name: str, steps: int) -> dict | None:
     if not Path(exe).exists():
         return None
     raw = Path(tempfile.mkdtemp()) / "raw.txt"
-    cmd = [exe, "record", "--native", "--rate", "500", "--format", "raw", "-o", str(raw), "--",
+    cmd = [exe, "record", "--native", "--rate", "1000", "--format", "raw", "-o", str(raw), "--",
            sys.executable, __file__, "--child", name, "--steps", str(steps)]
     r = subprocess.run(cmd, capture_output=True, text=True)
     if r.returncode != 0 or not raw.is_file():
@@ -113,7 +113,7 @@ def main() -> int:
         path = OUT / f"cprofile_{name}.txt"
         path.write_text(f"cProfile of the fmpy loop over {name}, {steps} steps\n" + s.getvalue())
         print(f"wrote {path}")
-        summary[name] = {"steps": steps, "pyspy": pyspy(name, steps)}
+        summary[name] = {"steps": 5 * steps, "pyspy": pyspy(name, 5 * steps)}
     path = OUT / "pyspy.json"
     path.write_text(json.dumps(summary, indent=1) + "\n")
     print(f"wrote {path}")
