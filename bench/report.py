@@ -56,16 +56,27 @@ def verdict(value: float | None, target: float, at_most: bool) -> str:
     return f"missed by {100 * miss:.0f} %"
 
 
+def round_ratio(nat: dict[str, Any], a: str | list[str], b: str | list[str]) -> float | None:
+    """Median over the criterion rounds of (sum of a) / (sum of b) within each round: benchmarks
+    of one round ran minutes apart at most, so a ratio within a round sees a similar load."""
+    a, b = ([a] if isinstance(a, str) else a), ([b] if isinstance(b, str) else b)
+    if not all(k in nat for k in a + b):
+        return None
+    rounds = min(len(nat[k]["rounds"]) for k in a + b)
+    return statistics.median(sum(nat[k]["rounds"][r] for k in a) / sum(nat[k]["rounds"][r] for k in b)
+                             for r in range(rounds))
+
+
 def summarise(nat: dict[str, Any], py: dict[str, Any] | None) -> dict[str, Any]:
     ns = {k: v["median_ns"] for k, v in nat.items()}
     s: dict[str, Any] = {"native": {}, "python": {}, "targets": {}}
     laws = ("cgnftsmc", "nftsmc", "pdeso", "pid")
     s["native"]["controller_step"] = {
         law: {"core_ns": ns.get(f"controller_step/core/{law}"), "fmi_ns": ns.get(f"controller_step/fmi/{law}"),
-              "ratio": ratio(ns.get(f"controller_step/fmi/{law}"), ns.get(f"controller_step/core/{law}"))}
+              "ratio": round_ratio(nat, f"controller_step/fmi/{law}", f"controller_step/core/{law}")}
         for law in laws}
     s["native"]["plant_step"] = {"core_ns": ns.get("plant_step/core"), "fmi_ns": ns.get("plant_step/fmi"),
-                                 "ratio": ratio(ns.get("plant_step/fmi"), ns.get("plant_step/core"))}
+                                 "ratio": round_ratio(nat, "plant_step/fmi", "plant_step/core")}
     s["native"]["plant_substeps"] = [
         {"substeps": n, "core_ns": ns.get(f"plant_substeps/core/{n}"), "fmi_ns": ns.get(f"plant_substeps/fmi/{n}")}
         for n in (1, 2, 4, 8, 16, 32, 64) if f"plant_substeps/core/{n}" in ns]
@@ -75,12 +86,15 @@ def summarise(nat: dict[str, Any], py: dict[str, Any] | None) -> dict[str, Any]:
         {"threads": t, "wall_s": ns[f"parallel_paper_loops/{t}"] / 1e9,
          "runs_per_s": t / (ns[f"parallel_paper_loops/{t}"] / 1e9)}
         for t in (1, 2, 4) if f"parallel_paper_loops/{t}" in ns]
-    step_core = (s["native"]["controller_step"]["cgnftsmc"]["core_ns"] or 0) + (s["native"]["plant_step"]["core_ns"] or 0)
-    step_fmi = (s["native"]["controller_step"]["cgnftsmc"]["fmi_ns"] or 0) + (s["native"]["plant_step"]["fmi_ns"] or 0)
     t = s["targets"]
-    t["fmi_layer_step"] = {"value": ratio(step_fmi, step_core), "target": TARGETS["fmi_layer"],
+    t["fmi_layer_step"] = {"value": round_ratio(nat, ["controller_step/fmi/cgnftsmc", "plant_step/fmi"],
+                                                ["controller_step/core/cgnftsmc", "plant_step/core"]),
+                           "target": TARGETS["fmi_layer"],
                            "what": "controller (CGNFTSMC) + plant step through the fmi2 C API / quadcore"}
-    t["fmi_layer_loop"] = {"value": ratio(loop.get("fmi_2fmu"), loop.get("core")), "target": TARGETS["fmi_layer"],
+    t["fmi_layer_plant"] = {"value": s["native"]["plant_step"]["ratio"], "target": TARGETS["fmi_layer"],
+                            "what": "plant step alone (RK4, 1 sub-step) through the fmi2 C API / quadcore"}
+    t["fmi_layer_loop"] = {"value": round_ratio(nat, "paper_loop/fmi_2fmu", "paper_loop/core"),
+                           "target": TARGETS["fmi_layer"],
                            "what": "40 s paper loop, two FMUs through the C API / the same loop on quadcore"}
     if py and "loop" in py:
         r = py["loop"]["routes"]
@@ -99,7 +113,8 @@ def summarise(nat: dict[str, Any], py: dict[str, Any] | None) -> dict[str, Any]:
                                               (get("fmpy loop: ours", "loop") + get("fmpy loop: ours", "setup")), quadsim),
                                "target": TARGETS["paper_run"],
                                "what": "one 40 s paper run: the two-FMU fmpy loop (set-up included) / quadsim"}
-        t["paper_run_native"] = {"value": ratio(loop.get("fmi_3fmu"), loop.get("quadsim")), "target": TARGETS["paper_run"],
+        t["paper_run_native"] = {"value": round_ratio(nat, "paper_loop/fmi_3fmu", "paper_loop/quadsim"),
+                             "target": TARGETS["paper_run"],
                                  "what": "one 40 s paper run: three FMUs through the C API (Rust master) / quadcore::sim"}
         t["peer"] = {"value": ratio(peer, ours), "target": TARGETS["peer"], "at_least": True,
                      "what": "fmpy loop per step: PythonFMU peer / our FMUs"}
@@ -125,7 +140,7 @@ def markdown(s: dict[str, Any]) -> str:
         out.append(f"| {v['what']} | {fmt(v['value'])}× | {sign} {v['target']}× | {v['verdict']} |")
     n = s["native"]
     out += ["", "## Native (criterion, median of the rounds' medians)", "",
-            "| step | quadcore [ns] | fmi2 C API [ns] | ratio |", "|---|---|---|---|"]
+            "| step | quadcore [ns] | fmi2 C API [ns] | ratio (median of per-round ratios) |", "|---|---|---|---|"]
     for law, v in n["controller_step"].items():
         out.append(f"| controller, {law} | {fmt(v['core_ns'], 4)} | {fmt(v['fmi_ns'], 4)} | {fmt(v['ratio'])} |")
     p = n["plant_step"]
