@@ -90,6 +90,8 @@ memcheck: fmu
 BENCH_DIR    := target/bench
 BENCH_ROUNDS ?= 3
 bench: setup fmu bench-fmu
+	command -v perf >/dev/null || { apt-get update && DEBIAN_FRONTEND=noninteractive \
+	  apt-get install -y linux-perf; } || echo "no perf: the native profile is skipped"
 	cargo build --release --bin quadsim
 	BENCH_ROUNDS=$(BENCH_ROUNDS) bench/native.sh
 	$(PY) bench/pybench.py
