@@ -432,5 +432,15 @@ def main(argv: Sequence[str] | None = None) -> int:
     return 0
 
 
+def exit_skipping_library_destructors(code: int) -> None:
+    """Exit without the C exit handlers. The PythonFMU peer's library (pythonfmu 0.7.0) has a
+    destructor, ``finalizePythonInterpreter``, that runs at ``exit`` after Python has finalized
+    and reads freed memory (valgrind, BENCHMARKS.md); here it aborted the process with
+    "corrupted double-linked list" about once in 60 runs. The results are written by then."""
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(code)
+
+
 if __name__ == "__main__":
-    sys.exit(main())
+    exit_skipping_library_destructors(main())
