@@ -51,7 +51,8 @@ import fmpy  # noqa: E402
 from fmpy.fmi2 import FMU2Slave  # noqa: E402
 
 from quadfmu.names import (  # noqa: E402
-    CONTROLLER_INPUTS, CONTROLLER_OUTPUTS, PLANT_INPUTS, PLANT_OUTPUTS,
+    CONTROLLER_INPUTS, CONTROLLER_OUTPUTS, PLANT_INPUTS, PLANT_OUTPUTS, SCENARIO_INPUTS,
+    SCENARIO_OUTPUTS,
 )
 from quadfmu.scenarios import sample_scenario  # noqa: E402
 
@@ -74,6 +75,10 @@ FLOOR = {
     "c_out": tuple(f"y{i}" for i in range(37)),
     "p_in": tuple(f"u{i}" for i in range(14)),
 }
+# The three-FMU loop (the package's route for a named scenario) adds the scenario's channels.
+OURS3 = {**OURS, "s_out": SCENARIO_OUTPUTS, "s_in": SCENARIO_INPUTS}  # 10, 10
+FLOOR3 = {**FLOOR, "s_out": tuple(f"y{i}" for i in range(10)),
+          "s_in": tuple(f"u{i}" for i in range(10))}
 
 
 # --------------------------------------------------------------------------- FMUs
@@ -147,6 +152,48 @@ def fmpy_loop(ctrl: FMU2Slave, plant: FMU2Slave, ch: dict[str, Channel], ref: np
     return plant_log, ctrl_log
 
 
+def fmpy_loop3(scen: FMU2Slave, ctrl: FMU2Slave, plant: FMU2Slave, ch: dict[str, Channel],
+               n: int, h: float) -> np.ndarray:
+    """The same with the scenario FMU (``_loop`` with ``scen`` true): reference and disturbance
+    read from it, pose and command set on it, three steps per communication step."""
+    plant_log = np.full((n, ch["p_out"].n), np.nan)
+    ctrl_log = np.full((n, ch["c_out"].n), np.nan)
+    ref_log = np.full((n, 4), np.nan)
+    dist_log = np.full((n, 6), np.nan)
+    p_out, p_in, c_in, c_out = ch["p_out"], ch["p_in"], ch["c_in"], ch["c_out"]
+    s_out, s_in = ch["s_out"], ch["s_in"]
+    p_vals, p_in_vals, c_in_vals, c_vals = p_out.values, p_in.values, c_in.values, c_out.values
+    s_vals, s_in_vals = s_out.values, s_in.values
+    pc, cc, sc = plant.component, ctrl.component, scen.component
+    p_get, p_set, p_step = plant.fmi2GetReal, plant.fmi2SetReal, plant.fmi2DoStep
+    c_get, c_set, c_step = ctrl.fmi2GetReal, ctrl.fmi2SetReal, ctrl.fmi2DoStep
+    s_get, s_set, s_step = scen.fmi2GetReal, scen.fmi2SetReal, scen.fmi2DoStep
+    fmu_ref, fmu_dist = s_vals[:4], s_vals[4:]
+    n_pose, n_pose_rates = 6, 12
+    for k in range(n):
+        t = k * h
+        p_get(pc, p_out.vrs, p_out.n, p_out.buffer)
+        s_get(sc, s_out.vrs, s_out.n, s_out.buffer)
+        c_in_vals[:4] = fmu_ref
+        c_in_vals[4:] = p_vals[:n_pose_rates]
+        c_set(cc, c_in.vrs, c_in.n, c_in.buffer)
+        c_get(cc, c_out.vrs, c_out.n, c_out.buffer)
+        p_in_vals[:8] = c_vals[:8]
+        p_in_vals[8:] = fmu_dist
+        p_set(pc, p_in.vrs, p_in.n, p_in.buffer)
+        s_in_vals[:n_pose] = p_vals[:n_pose]
+        s_in_vals[n_pose:] = c_vals[:4]
+        s_set(sc, s_in.vrs, s_in.n, s_in.buffer)
+        plant_log[k] = p_vals
+        ctrl_log[k] = c_vals
+        ref_log[k] = fmu_ref
+        dist_log[k] = fmu_dist
+        p_step(pc, t, h, 0)
+        c_step(cc, t, h, 0)
+        s_step(sc, t, (k + 1) * h - t, 0)
+    return np.hstack([plant_log[:, :3], ref_log[:, :3]])
+
+
 @functools.lru_cache(maxsize=None)
 def paper_profiles(n: int) -> tuple[np.ndarray, np.ndarray]:
     """The paper scenario's reference (n, 4) and disturbance (n, 6) on t_k = k h, read from
@@ -181,6 +228,35 @@ class Pair:
             s.terminate()
             s.freeInstance()
         e = ref[:, :3] - plant_log[:, :3]
+        ise = (e * e).sum(axis=0) * H
+        return {"setup": t1 - t0, "loop": t2 - t1, "ise": [float(v) for v in ise]}
+
+
+@dataclass
+class Triple:
+    """Scenario, controller and plant FMUs with the three-FMU loop's channels."""
+
+    label: str
+    scen: Fmu
+    ctrl: Fmu
+    plant: Fmu
+    names: dict[str, tuple[str, ...]]
+
+    def run(self, n: int) -> dict[str, float]:
+        t0 = time.perf_counter()
+        s = self.scen.slave("scenario")
+        c = self.ctrl.slave("controller")
+        p = self.plant.slave("plant")
+        ch = {role: Channel(fmu, self.names[role]) for role, fmu in (
+            ("s_out", self.scen), ("s_in", self.scen), ("c_in", self.ctrl),
+            ("c_out", self.ctrl), ("p_out", self.plant), ("p_in", self.plant))}
+        t1 = time.perf_counter()
+        log = fmpy_loop3(s, c, p, ch, n, H)
+        t2 = time.perf_counter()
+        for x in (s, c, p):
+            x.terminate()
+            x.freeInstance()
+        e = log[:, 3:] - log[:, :3]
         ise = (e * e).sum(axis=0) * H
         return {"setup": t1 - t0, "loop": t2 - t1, "ise": [float(v) for v in ise]}
 
@@ -248,7 +324,8 @@ def machine() -> dict[str, Any]:
 
 
 # --------------------------------------------------------------------------- sections
-def section_loop(pairs: dict[str, Pair], n: int, repeat: int, quick: bool) -> dict[str, Any]:
+def section_loop(pairs: dict[str, Pair | Triple], n: int, repeat: int,
+                 quick: bool) -> dict[str, Any]:
     from quadfmu import RunConfig, simulate
     from quadfmu.container import LOOP_FMU, LoopEvaluator
     from quadfmu.paths import default_quadsim
@@ -392,12 +469,18 @@ def main(argv: Sequence[str] | None = None) -> int:
     peer_ctrl, peer_plant = build_peer(peer_dir)
     fmus = {"ctrl": Fmu(FMU_DIR / "QuadrotorController.fmu"),
             "plant": Fmu(FMU_DIR / "QuadrotorPlant.fmu"),
+            "scen": Fmu(FMU_DIR / "QuadrotorScenario.fmu"),
             "pass_c": Fmu(BENCH_FMU_DIR / "Passthrough.fmu"),
             "pass_p": Fmu(BENCH_FMU_DIR / "Passthrough.fmu"),
+            "pass_s": Fmu(BENCH_FMU_DIR / "Passthrough.fmu"),
             "peer_c": Fmu(peer_ctrl), "peer_p": Fmu(peer_plant)}
     pairs = {"ours": Pair("ours", fmus["ctrl"], fmus["plant"], OURS),
              "floor": Pair("floor", fmus["pass_c"], fmus["pass_p"], FLOOR),
-             "peer": Pair("peer", fmus["peer_c"], fmus["peer_p"], OURS)}
+             "peer": Pair("peer", fmus["peer_c"], fmus["peer_p"], OURS),
+             "ours, 3 FMUs": Triple("ours, 3 FMUs", fmus["scen"], fmus["ctrl"], fmus["plant"],
+                                    OURS3),
+             "floor, 3 FMUs": Triple("floor, 3 FMUs", fmus["pass_s"], fmus["pass_c"],
+                                     fmus["pass_p"], FLOOR3)}
     try:
         if "loop" in sections:
             result["loop"] = section_loop(pairs, 200 if quick else 40_000, repeat, quick)

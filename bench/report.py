@@ -107,6 +107,10 @@ def summarise(nat: dict[str, Any], py: dict[str, Any] | None) -> dict[str, Any]:
                                for name, v in r.items()}
         t["fmpy_floor"] = {"value": ratio(ours, floor), "target": TARGETS["fmpy_floor"],
                            "what": "fmpy loop per step: our FMUs / Passthrough floor"}
+        ours3, floor3 = (get(f"fmpy loop: {n}, 3 FMUs", "per_step_us") for n in ("ours", "floor"))
+        t["fmpy_floor_3fmu"] = {"value": ratio(ours3, floor3), "target": TARGETS["fmpy_floor"],
+                                "what": "fmpy three-FMU loop per step (the package's route): our "
+                                        "FMUs / three Passthrough floors"}
         t["paper_run_container"] = {"value": ratio(container, quadsim), "target": TARGETS["paper_run"],
                                     "what": "one 40 s paper run: QuadrotorLoop.fmu stepped by fmpy / quadsim"}
         t["paper_run_fmpy"] = {"value": ratio(get("fmpy loop: ours", "loop") and

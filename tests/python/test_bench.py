@@ -31,6 +31,7 @@ def quick(tmp_path_factory, fmu_dir):
 def test_every_route_ran(quick):
     routes = quick["loop"]["routes"]
     for name in ("fmpy loop: ours", "fmpy loop: floor", "fmpy loop: peer",
+                 "fmpy loop: ours, 3 FMUs", "fmpy loop: floor, 3 FMUs",
                  "quadfmu.simulate (package)", "container (fmpy, one doStep)"):
         assert name in routes, name
         assert routes[name]["total"]["median"] > 0
@@ -44,3 +45,10 @@ def test_the_peer_flies_our_law(quick):
     routes = quick["loop"]["routes"]
     ours, peer = routes["fmpy loop: ours"]["ise"], routes["fmpy loop: peer"]["ise"]
     assert peer == pytest.approx(ours, rel=1e-6, abs=1e-12)
+
+
+def test_the_three_fmu_loop_flies_the_same_run(quick):
+    # The scenario FMU's reference and disturbance at t_k are the arrays the two-FMU loop reads
+    # (sampled from the same FMU), so the runs are the same to the last bit.
+    routes = quick["loop"]["routes"]
+    assert routes["fmpy loop: ours, 3 FMUs"]["ise"] == routes["fmpy loop: ours"]["ise"]
