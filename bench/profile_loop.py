@@ -48,7 +48,8 @@ def category(frame: str) -> str:
         return "peer model code (Python)"
     if "peercontroller.so" in f or "peerplant.so" in f or "pythonfmu" in f:
         return "PythonFMU wrapper (C++ and Python)"
-    if "quadrotorcontroller.so" in f or "quadrotorplant.so" in f or "quadrotor_fmu" in f:
+    if any(k in f for k in ("quadrotorcontroller.so", "quadrotorplant.so", "quadrotor_fmu",
+                            "quadcore", "fmi2_export", "libm::")):
         return "our FMU library (Rust)"
     if "fmpy" in f:
         return "fmpy wrappers (Python)"
@@ -104,6 +105,7 @@ def main() -> int:
     summary = {}
     for name, steps in (("ours", args.steps), ("peer", max(1, args.steps // 10))):
         p = pair(name)
+        pybench.paper_profiles(steps)  # sampled from the scenario FMU outside the profile
         prof = cProfile.Profile()
         prof.enable()
         p.run(steps)
