@@ -17,7 +17,7 @@ FUZZ_SECONDS ?= 1200
 FUZZ_SEED    ?= 1
 
 .PHONY: paper test setup toolchain venv fmu embedded lint rust-test python-test xml clean \
-        fuzz-build fuzz-smoke fuzz memcheck wine-check wine-test
+        fuzz-build fuzz-smoke fuzz memcheck wine-check wine-test bench bench-fmu
 
 paper: venv
 	./build-fmu --platforms auto
@@ -67,9 +67,10 @@ lint:
 
 rust-test:
 	cargo test --workspace --all-features
+	cargo test --all-features --benches  # each native benchmark once, tiny sizes (smoke)
 	cargo build --release --features quadsim --bin quadsim
 
-python-test: venv fmu
+python-test: venv fmu bench-fmu
 	$(PY) -m pytest -q tests/python
 
 # docs/RELIABILITY.md. The stable fuzzer over the exported C API (src/bin/fuzz-fmi.rs), every
@@ -109,6 +110,29 @@ wine-check:
 
 wine-test: wine-check fmu
 	tests/native/wine-compare.sh
+
+# BENCHMARKS.md: native (criterion, BENCH_ROUNDS rounds) and Python benchmarks (interleaved),
+# profiles, then bench/results/*.json, bench/results/summary.md and docs/img/bench_*.png.
+# Not part of `make test` (about 20 minutes); the smoke versions are (cargo test --benches,
+# tests/python/test_bench.py).
+BENCH_DIR    := target/bench
+BENCH_ROUNDS ?= 3
+bench: setup fmu bench-fmu
+	command -v perf >/dev/null || { apt-get update && DEBIAN_FRONTEND=noninteractive \
+	  apt-get install -y linux-perf; } || echo "no perf: the native profile is skipped"
+	cargo build --release --features quadsim --bin quadsim
+	BENCH_ROUNDS=$(BENCH_ROUNDS) bench/native.sh
+	$(PY) bench/pybench.py
+	$(PY) bench/profile_loop.py
+	$(PY) bench/report.py
+
+# The floor of the Python benchmarks, target/bench/fmu/Passthrough.fmu: the crate
+# crates/passthrough-fmu (our glue, a model that does no work), built and packaged as the shipped
+# FMUs are (the binary without the packager's `tools`, in target/<triple>), linux64 only.
+bench-fmu:
+	cargo build --release -p passthrough-fmu --lib --target x86_64-unknown-linux-gnu
+	cargo run --release -p passthrough-fmu --features tools --bin package-passthrough -- \
+	  $(BENCH_DIR)/fmu target/x86_64-unknown-linux-gnu/release/libpassthrough_fmu.so
 
 # Regenerate modelDescription/*.xml from the variable tables.
 xml:
