@@ -18,16 +18,7 @@ fn main() -> ExitCode {
         args.next()
             .unwrap_or_else(|| "target/debug/examples/libminimal.so".into()),
     );
-    let entry = &minimal::MODELS[0];
-    let run = || -> Result<PathBuf, Box<dyn std::error::Error>> {
-        let bytes = std::fs::read(&so).map_err(|e| format!("{}: {e}", so.display()))?;
-        let fmu = fmi2_export::package::fmu_archive(entry, &bytes, None)?;
-        std::fs::create_dir_all(&out)?;
-        let path = out.join(format!("{}.fmu", entry.model_identifier));
-        std::fs::write(&path, fmu)?;
-        Ok(path)
-    };
-    match run() {
+    match fmi2_export::package::write_linux64_fmu(&minimal::MODELS[0], &so, &out) {
         Ok(path) => {
             println!("{}", path.display());
             ExitCode::SUCCESS

@@ -2,6 +2,7 @@
 //! builds from the same binaries are byte-identical.
 
 use std::io::{Cursor, Write};
+use std::path::{Path, PathBuf};
 
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, ZipWriter};
@@ -51,6 +52,26 @@ pub fn entry_names(id: &str, win64: bool) -> Vec<String> {
     }
     names.push("documentation/index.html".to_owned());
     names
+}
+
+/// Reads the linux64 library at `linux64_so`, writes `<out_dir>/<modelIdentifier>.fmu` (linux64
+/// only; see [`fmu_archive`]) and returns its path: the whole packager of a one-model library.
+pub fn write_linux64_fmu(
+    entry: &ModelEntry,
+    linux64_so: &Path,
+    out_dir: &Path,
+) -> Result<PathBuf, PackageError> {
+    let bytes = std::fs::read(linux64_so).map_err(io_at(linux64_so))?;
+    let fmu = fmu_archive(entry, &bytes, None)?;
+    std::fs::create_dir_all(out_dir).map_err(io_at(out_dir))?;
+    let path = out_dir.join(format!("{}.fmu", entry.model_identifier));
+    std::fs::write(&path, fmu).map_err(io_at(&path))?;
+    Ok(path)
+}
+
+/// An I/O error, naming the path.
+fn io_at(p: &Path) -> impl Fn(std::io::Error) -> PackageError + '_ {
+    move |e| PackageError(format!("{}: {e}", p.display()))
 }
 
 /// The `.fmu` archive of `entry` with the given shared libraries: linux64 always, win64 when

@@ -309,3 +309,24 @@ fn packaging_linux64_only() {
     with_dll.insert(2, "binaries/win64/TestIntegrator.dll".into());
     assert_eq!(names(both), with_dll);
 }
+
+/// `write_linux64_fmu`: the archive `fmu_archive` builds, at `<out>/<id>.fmu`; an unreadable
+/// library is an error that names it.
+#[test]
+fn write_linux64_fmu_writes_the_archive_and_names_a_missing_library() {
+    use fmi2_export::package::write_linux64_fmu;
+    let dir = std::env::temp_dir().join(format!("fmi2-export-write-{}", std::process::id()));
+    let so = dir.join("lib.so");
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(&so, b"not really a library").unwrap();
+    let entry = &TEST_MODELS[0];
+    let out = dir.join("out");
+    let path = write_linux64_fmu(entry, &so, &out).unwrap();
+    assert_eq!(path, out.join(format!("{}.fmu", entry.model_identifier)));
+    let expected = fmu_archive(entry, b"not really a library", None).unwrap();
+    assert_eq!(std::fs::read(&path).unwrap(), expected);
+    let missing = dir.join("absent.so");
+    let err = write_linux64_fmu(entry, &missing, &out).unwrap_err();
+    assert!(err.to_string().contains("absent.so"), "{err}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}

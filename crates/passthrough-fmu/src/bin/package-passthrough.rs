@@ -15,16 +15,7 @@ fn main() -> ExitCode {
         return ExitCode::FAILURE;
     };
     let (out, so) = (PathBuf::from(out), PathBuf::from(so));
-    let entry = &passthrough_fmu::MODELS[0];
-    let run = || -> Result<PathBuf, Box<dyn std::error::Error>> {
-        let bytes = std::fs::read(&so).map_err(|e| format!("{}: {e}", so.display()))?;
-        let fmu = fmi2_export::package::fmu_archive(entry, &bytes, None)?;
-        std::fs::create_dir_all(&out)?;
-        let path = out.join(format!("{}.fmu", entry.model_identifier));
-        std::fs::write(&path, fmu)?;
-        Ok(path)
-    };
-    match run() {
+    match fmi2_export::package::write_linux64_fmu(&passthrough_fmu::MODELS[0], &so, &out) {
         Ok(path) => {
             println!("{}", path.display());
             ExitCode::SUCCESS
