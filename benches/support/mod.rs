@@ -16,57 +16,10 @@ use quadrotor_fmu::models::{Controller, Plant, Scenario};
 
 pub const OK: fmi2Status = fmi2Status::fmi2OK;
 
-/// Plant outputs the controller measures, in the plant's order.
-pub const POSE_AND_RATES: [&str; 12] = [
-    "x",
-    "y",
-    "z",
-    "phi",
-    "theta",
-    "psi",
-    "vx",
-    "vy",
-    "vz",
-    "phi_dot",
-    "theta_dot",
-    "psi_dot",
-];
-/// Controller inputs: reference, then pose and rates.
-pub const CONTROLLER_INPUTS: [&str; 16] = [
-    "x_ref",
-    "y_ref",
-    "z_ref",
-    "psi_ref",
-    "x",
-    "y",
-    "z",
-    "phi",
-    "theta",
-    "psi",
-    "vx",
-    "vy",
-    "vz",
-    "phi_dot",
-    "theta_dot",
-    "psi_dot",
-];
-/// The command: controller outputs, plant inputs.
-pub const COMMAND: [&str; 8] = [
-    "thrust", "tau_x", "tau_y", "tau_z", "omega_1", "omega_2", "omega_3", "omega_4",
-];
-/// Plant inputs: command, then disturbance.
-pub const PLANT_INPUTS: [&str; 14] = [
-    "thrust", "tau_x", "tau_y", "tau_z", "omega_1", "omega_2", "omega_3", "omega_4", "d_x", "d_y",
-    "d_z", "d_phi", "d_theta", "d_psi",
-];
-/// Scenario outputs: reference, then disturbance.
-pub const SCENARIO_OUTPUTS: [&str; 10] = [
-    "x_ref", "y_ref", "z_ref", "psi_ref", "d_x", "d_y", "d_z", "d_phi", "d_theta", "d_psi",
-];
-/// Scenario inputs: pose, then thrust and torques.
-pub const SCENARIO_INPUTS: [&str; 10] = [
-    "x", "y", "z", "phi", "theta", "psi", "thrust", "tau_x", "tau_y", "tau_z",
-];
+// The loop's variable names, shared with tests/common.
+#[path = "names.rs"]
+mod names;
+pub use names::*;
 
 /// The value reference of `name` in model `M`.
 pub fn vr<M: Model>(name: &str) -> u32 {

@@ -11,18 +11,8 @@ pub use quadrotor_fmu::fmi::types::*;
 
 fmi2_export::fmu_test_harness!();
 
-/// The plant's pose and rates, in its output order (the controller's measurement inputs).
-pub const POSE_AND_RATES: [&str; 12] = [
-    "x",
-    "y",
-    "z",
-    "phi",
-    "theta",
-    "psi",
-    "vx",
-    "vy",
-    "vz",
-    "phi_dot",
-    "theta_dot",
-    "psi_dot",
-];
+// The loop's variable names (POSE_AND_RATES, ...), shared with the benchmarks.
+#[path = "../../benches/support/names.rs"]
+mod names;
+#[allow(unused_imports)]
+pub use names::*;
