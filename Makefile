@@ -113,7 +113,7 @@ wine-test: wine-check fmu
 
 # BENCHMARKS.md: native (criterion, BENCH_ROUNDS rounds) and Python benchmarks (interleaved),
 # profiles, then bench/results/*.json, bench/results/summary.md and docs/img/bench_*.png.
-# Not part of `make test` (about 20 minutes); the smoke versions are (cargo test --benches,
+# Not part of `make test` (about 15 minutes); the smoke versions are (cargo test --benches,
 # tests/python/test_bench.py).
 BENCH_DIR    := target/bench
 BENCH_ROUNDS ?= 3
