@@ -1,6 +1,7 @@
-//! `Passthrough`, the benchmarks' floor (BENCHMARKS.md; never shipped): a model of our own glue,
-//! `fmi2-export`, built as its own library, that does no work: 16 Real inputs `u0…u15`, 37 Real outputs
-//! `y0…y36` with `y_i = u_(i mod 16)` (direct feedthrough), `fmi2DoStep` does nothing. 16 and 37
+//! `Passthrough`, the benchmarks' floor (BENCHMARKS.md; never shipped): a model of our own
+//! glue, `fmi2-export`, built as its own library, that does no work: 16 Real inputs `u0…u15`,
+//! 37 Real outputs `y0…y36` with `y_i = u_(i mod 16)` (direct feedthrough), `fmi2DoStep` does
+//! nothing. 16 and 37
 //! are the controller's input count and the number of controller outputs the fmpy loop reads per
 //! step, so the loop makes the same calls with the same vector lengths over two Passthrough
 //! instances as over the controller and the plant (BENCHMARKS.md).
