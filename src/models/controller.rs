@@ -418,6 +418,7 @@ impl Model for Controller {
             message: format!("value {} is not 1 (ZOH) or 2 (Euler)", self.eso_method),
         })?;
         p.validate().map_err(model_error)?;
+        self.core.rebuild();
         Ok(())
     }
 

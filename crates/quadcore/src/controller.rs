@@ -17,7 +17,7 @@ use crate::eso::{Discretisation, Eso, EsoParams};
 use crate::mixer::Mixer;
 use crate::pid::{Pid, PidParams};
 use crate::td::{TdParams, TrackingDifferentiator};
-use crate::tsm::{TerminalSlidingMode, TsmParams};
+use crate::tsm::{TerminalSlidingMode, TsmParams, TsmPowers};
 use nalgebra::Vector4;
 use serde::{Deserialize, Serialize};
 
@@ -433,6 +433,10 @@ pub struct Controller {
     /// The pose `[x, y, z, φ, θ, ψ]` measured at the last [`Controller::advance`], to detect a
     /// frozen measurement ([`Controller::effective_measurement`]).
     pub last_pose: [f64; 6],
+    /// Each channel's sliding-mode powers, built from `params` by [`Controller::new`] and
+    /// [`Controller::rebuild`]; a channel whose exponents changed since builds its own per
+    /// sample (correct, slower) until the next rebuild.
+    powers: [TsmPowers; 6],
 }
 
 impl Default for Controller {
@@ -483,6 +487,15 @@ impl Controller {
             rotor: [0.0; 4],
             started: false,
             last_pose: [0.0; 6],
+            powers: core::array::from_fn(|i| TsmPowers::new(&params.channels[i].tsm)),
+        }
+    }
+
+    /// Rebuild what is derived from `params` (the sliding-mode powers): call after changing
+    /// `params`' exponents, as the FMU does when parameters are applied.
+    pub fn rebuild(&mut self) {
+        for (w, c) in self.powers.iter_mut().zip(&self.params.channels) {
+            *w = TsmPowers::new(&c.tsm);
         }
     }
 
@@ -517,7 +530,7 @@ impl Controller {
         } else {
             (st.td.rate() - y.y_dot(i), 0.0)
         };
-        let tsm = TerminalSlidingMode { p: &cp.tsm };
+        let tsm = TerminalSlidingMode::with_powers(&cp.tsm, &self.powers[i]);
         let (feedback, s) = match kind {
             ControllerKind::Cgnftsmc | ControllerKind::Nftsmc => tsm.feedback(e, e_dot),
             ControllerKind::PdEso => (
@@ -759,6 +772,41 @@ mod tests {
         let snapshot = c.clone();
         let _ = c.output(&r, &y);
         assert_eq!(snapshot, c);
+    }
+
+    #[test]
+    fn exponents_changed_without_rebuild_still_take_effect() {
+        // A user of quadcore who edits `params` and forgets `rebuild` gets the same command
+        // as one who rebuilds: the stale powers are detected and built per sample.
+        let r = Reference {
+            pos: [0.3, -0.2, 1.0],
+            psi: 0.4,
+        };
+        let y = Measurement {
+            pos: [0.1, 0.05, 0.7],
+            att: [0.02, -0.01, 0.1],
+            vel: [0.2, -0.1, 0.3],
+            rate: [0.05, 0.02, -0.03],
+        };
+        let mut stale = Controller {
+            params: ControllerParams {
+                td_start_at_measurement: false,
+                ..Default::default()
+            },
+            ..Default::default()
+        };
+        for _ in 0..20 {
+            let o = stale.output(&r, &y);
+            stale.advance(&r, &y, &o, 1e-3);
+        }
+        let o0 = stale.output(&r, &y);
+        let z = &mut stale.params.channels[Channel::Z as usize].tsm;
+        (z.m, z.n, z.p, z.q) = (9, 5, 7, 5);
+        let mut rebuilt = stale.clone();
+        rebuilt.rebuild();
+        let (o_stale, o_rebuilt) = (stale.output(&r, &y), rebuilt.output(&r, &y));
+        assert_eq!(o_stale, o_rebuilt);
+        assert_ne!(o_stale.s[2], o0.s[2], "the z exponents must change S_z");
     }
 
     #[test]

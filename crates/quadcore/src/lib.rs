@@ -19,6 +19,7 @@ pub mod math;
 pub mod mixer;
 pub mod pid;
 pub mod plant;
+pub mod power;
 pub mod scenario;
 #[cfg(feature = "std")]
 pub mod sim;

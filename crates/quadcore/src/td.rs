@@ -22,12 +22,30 @@ pub fn fhan(x1: f64, x2: f64, r: f64, h0: f64) -> f64 {
     let d = r * h0 * h0;
     let a0 = h0 * x2;
     let y = x1 + a0;
-    let a1 = libm::sqrt(d * (d + 8.0 * libm::fabs(y)));
-    let a2 = a0 + sign(y) * (a1 - d) * 0.5;
     let fy = fsg(y, d);
-    let a = (a0 + y) * fy + a2 * (1.0 - fy);
+    // `a = (a0 + y)·fy + a2·(1 − fy)`, `a2` (and its square root) only where it counts: inside
+    // the linear zone (`fy = 1`, where a tracking TD spends most samples) the sum is `a0 + y`
+    // exactly, outside (`fy = 0`) it is `a2`; on its edge (`fy = 1/2`) both.
+    let a = if fy == 1.0 {
+        a0 + y
+    } else {
+        let a1 = libm::sqrt(d * (d + 8.0 * libm::fabs(y)));
+        let a2 = a0 + sign(y) * (a1 - d) * 0.5;
+        if fy == 0.0 {
+            a2
+        } else {
+            (a0 + y) * fy + a2 * (1.0 - fy)
+        }
+    };
+    // `−r·(a/d)·fa − r·sign(a)·(1 − fa)`, likewise by zone.
     let fa = fsg(a, d);
-    -r * (a / d) * fa - r * sign(a) * (1.0 - fa)
+    if fa == 1.0 {
+        -r * (a / d)
+    } else if fa == 0.0 {
+        -r * sign(a)
+    } else {
+        -r * (a / d) * fa - r * sign(a) * (1.0 - fa)
+    }
 }
 
 /// Parameters of the cascaded TD of one channel.
@@ -179,5 +197,55 @@ mod tests {
         }
         assert!((td.value() - 1.0).abs() < 1e-6);
         assert!(peak < 1.0 + 1e-3, "overshoot {peak}");
+    }
+
+    /// The canonical formula, every term evaluated (as `fhan` was before it branched by zone).
+    fn fhan_formula(x1: f64, x2: f64, r: f64, h0: f64) -> f64 {
+        let d = r * h0 * h0;
+        let a0 = h0 * x2;
+        let y = x1 + a0;
+        let a1 = libm::sqrt(d * (d + 8.0 * libm::fabs(y)));
+        let a2 = a0 + sign(y) * (a1 - d) * 0.5;
+        let fy = fsg(y, d);
+        let a = (a0 + y) * fy + a2 * (1.0 - fy);
+        let fa = fsg(a, d);
+        -r * (a / d) * fa - r * sign(a) * (1.0 - fa)
+    }
+
+    /// Equal bit for bit, but for the sign of a zero (`x + 0·a2` is `+0` where `x = −0`).
+    fn same(a: f64, b: f64) -> bool {
+        a.to_bits() == b.to_bits() || (a == 0.0 && b == 0.0)
+    }
+
+    #[test]
+    fn fhan_by_zone_is_the_formula_on_the_zone_edges() {
+        // r = 1, h0 = 1 → d = 1: y = x1 + x2 = ±1 exactly is the edge (fsg = 1/2); a likewise.
+        for (x1, x2) in [
+            (0.5, 0.5),
+            (-0.5, -0.5),
+            (1.0, 0.0),
+            (0.0, -1.0),
+            (2.0, -1.0),
+            (0.25, 0.0),
+        ] {
+            let (ours, formula) = (fhan(x1, x2, 1.0, 1.0), fhan_formula(x1, x2, 1.0, 1.0));
+            assert!(
+                same(ours, formula),
+                "fhan({x1}, {x2}) = {ours} vs {formula}"
+            );
+        }
+    }
+
+    proptest::proptest! {
+        #[test]
+        fn fhan_by_zone_is_the_formula(x1 in -10f64..10.0, x2 in -10f64..10.0,
+                                       r in 0.1f64..1e3, h0 in 1e-3f64..0.1) {
+            let (ours, formula) = (fhan(x1, x2, r, h0), fhan_formula(x1, x2, r, h0));
+            proptest::prop_assert!(same(ours, formula), "{} vs {}", ours, formula);
+            // Small errors, inside the linear zone, where the TD tracks.
+            let (x1, x2) = (x1 * 1e-6, x2 * 1e-6);
+            let (ours, formula) = (fhan(x1, x2, r, h0), fhan_formula(x1, x2, r, h0));
+            proptest::prop_assert!(same(ours, formula), "{} vs {}", ours, formula);
+        }
     }
 }

@@ -10,7 +10,8 @@
 //! is the law that yields its stability proof.
 
 use crate::error::{odd_positive, positive, ParamError, Rule};
-use crate::math::{abs_pow, sat, sig};
+use crate::math::sat;
+use crate::power::RationalPower;
 use serde::{Deserialize, Serialize};
 
 /// Gains and exponents of the law. Symbols as in the paper.
@@ -68,18 +69,92 @@ impl TsmParams {
     }
 }
 
+/// The law's two fractional powers, built once per exponent change:
+/// `w_e = |e|^(m/n − 1)` and `w_ė = |ė|^(p/q − 1)`, from which
+/// `sig(e, m/n) = e·w_e`, `sig(ė, p/q) = ė·w_ė` and `sig(ė, 2 − p/q) = ė/w_ė` (0 at `ė = 0`).
+/// Two kernel evaluations per sample instead of four `pow`s.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct TsmPowers {
+    /// `(m, n, p, q)` the powers were built from.
+    exponents: (i32, i32, i32, i32),
+    /// `x ↦ |x|^((m − n)/n)`.
+    e: RationalPower,
+    /// `x ↦ |x|^((p − q)/q)`.
+    e_dot: RationalPower,
+    /// `m/n` and `p/q` ([`TsmParams::mn`], [`TsmParams::pq`]).
+    mn: f64,
+    pq: f64,
+}
+
+impl TsmPowers {
+    /// The powers of `p`'s exponents; NaN-valued ([`RationalPower::NAN`]) where `n` or `q` is
+    /// not positive, or `m < n`, `p < q` (which [`TsmParams::validate`] rejects).
+    pub fn new(p: &TsmParams) -> Self {
+        let power = |num: i32, den: i32| {
+            num.checked_sub(den)
+                .and_then(|r| RationalPower::new(r, den))
+                .unwrap_or(RationalPower::NAN)
+        };
+        Self {
+            exponents: (p.m, p.n, p.p, p.q),
+            e: power(p.m, p.n),
+            e_dot: power(p.p, p.q),
+            mn: p.mn(),
+            pq: p.pq(),
+        }
+    }
+
+    /// These powers if they were built from `p`'s exponents, else `p`'s, built now.
+    #[inline]
+    pub fn for_params(&self, p: &TsmParams) -> Self {
+        if self.exponents == (p.m, p.n, p.p, p.q) {
+            *self
+        } else {
+            Self::new(p)
+        }
+    }
+}
+
 /// The law itself: stateless, evaluated from the error and its (estimated) derivative.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TerminalSlidingMode<'a> {
     pub p: &'a TsmParams,
+    /// The powers of `p`'s exponents.
+    pub powers: TsmPowers,
 }
 
-impl TerminalSlidingMode<'_> {
+impl<'a> TerminalSlidingMode<'a> {
+    /// The law of `p`, its powers built now.
+    pub fn new(p: &'a TsmParams) -> Self {
+        Self {
+            p,
+            powers: TsmPowers::new(p),
+        }
+    }
+
+    /// The law of `p` with `powers` built earlier (rebuilt if they are not `p`'s).
+    #[inline]
+    pub fn with_powers(p: &'a TsmParams, powers: &TsmPowers) -> Self {
+        Self {
+            p,
+            powers: powers.for_params(p),
+        }
+    }
+
+    /// `(S, w_ė)`: the surface and `|ė|^(p/q − 1)`, and `w_e = |e|^(m/n − 1)`.
+    #[inline]
+    fn surface_and_powers(&self, e: f64, e_dot: f64) -> (f64, f64, f64) {
+        let p = self.p;
+        let w_e = self.powers.e.abs_pow(e);
+        let w_ed = self.powers.e_dot.abs_pow(e_dot);
+        // sig(e, m/n) = sign(e)·|e|·|e|^(m/n − 1) = e·w_e, and likewise for ė.
+        (e + p.alpha * (e * w_e) + p.beta * (e_dot * w_ed), w_e, w_ed)
+    }
+
     /// Sliding variable `S = e + α·sig(e, m/n) + β·sig(ė, p/q)`.
     #[inline]
     pub fn surface(&self, e: f64, e_dot: f64) -> f64 {
-        let p = self.p;
-        e + p.alpha * sig(e, p.mn()) + p.beta * sig(e_dot, p.pq())
+        self.surface_and_powers(e, e_dot).0
     }
 
     /// The feedback acceleration `k1·S + k2·sat(S, δ) + (q/(βp))·sig(ė, 2 − p/q)·(1 + α(m/n)|e|^(m/n−1))`
@@ -87,12 +162,12 @@ impl TerminalSlidingMode<'_> {
     #[inline]
     pub fn feedback(&self, e: f64, e_dot: f64) -> (f64, f64) {
         let p = self.p;
-        let (mn, pq) = (p.mn(), p.pq());
-        let s = self.surface(e, e_dot);
+        let (mn, pq) = (self.powers.mn, self.powers.pq);
+        let (s, w_e, w_ed) = self.surface_and_powers(e, e_dot);
         let reach = p.k1 * s + p.k2 * sat(s, p.delta);
-        let equiv = (1.0 / (p.beta * pq))
-            * sig(e_dot, 2.0 - pq)
-            * (1.0 + p.alpha * mn * abs_pow(e, mn - 1.0));
+        // sig(ė, 2 − p/q) = sign(ė)·|ė|/|ė|^(p/q − 1) = ė/w_ė; w_ė > 0 wherever ė ≠ 0.
+        let sig_2_pq = if e_dot == 0.0 { 0.0 } else { e_dot / w_ed };
+        let equiv = (1.0 / (p.beta * pq)) * sig_2_pq * (1.0 + p.alpha * mn * w_e);
         (reach + equiv, s)
     }
 
@@ -140,7 +215,7 @@ mod tests {
             k2: 1.0,
             delta: 0.1,
         };
-        let (u, s) = TerminalSlidingMode { p: &p }.control(1.0, 1.0, 0.5, 0.1, 0.5);
+        let (u, s) = TerminalSlidingMode::new(&p).control(1.0, 1.0, 0.5, 0.1, 0.5);
         assert!((s - 3.0).abs() < 1e-12);
         assert!((u - 7.2).abs() < 1e-12);
     }
@@ -150,7 +225,7 @@ mod tests {
         // With exact estimates, ë = r̈ − b0·u − D = −feedback. Compare dS/dt by a central
         // difference along ė, ë with −β(p/q)|ė|^(p/q−1)(k1·S + k2·sat(S, δ)).
         let p = attitude();
-        let law = TerminalSlidingMode { p: &p };
+        let law = TerminalSlidingMode::new(&p);
         for &(e, ed) in &[(0.3, 0.2), (-0.1, 0.5), (0.02, -0.3), (-0.4, -0.05)] {
             let (a, s) = law.feedback(e, ed);
             let edd = -a;
@@ -171,7 +246,7 @@ mod tests {
     #[test]
     fn finite_for_negative_errors_and_zero_rate() {
         let p = attitude();
-        let law = TerminalSlidingMode { p: &p };
+        let law = TerminalSlidingMode::new(&p);
         for &(e, ed) in &[
             (-1.0, 0.0),
             (0.0, 0.0),
@@ -220,14 +295,14 @@ mod tests {
         #[test]
         fn finite_outputs_for_finite_inputs(e in -1e3f64..1e3, ed in -1e3f64..1e3, r in -10f64..10.0, d in -10f64..10.0) {
             let p = attitude();
-            let (u, s) = TerminalSlidingMode { p: &p }.control(e, ed, r, d, 0.8);
+            let (u, s) = TerminalSlidingMode::new(&p).control(e, ed, r, d, 0.8);
             prop_assert!(u.is_finite() && s.is_finite());
         }
 
         #[test]
         fn feedback_is_odd(e in -10f64..10.0, ed in -10f64..10.0) {
             let p = attitude();
-            let law = TerminalSlidingMode { p: &p };
+            let law = TerminalSlidingMode::new(&p);
             let (a, s) = law.feedback(e, ed);
             let (an, sn) = law.feedback(-e, -ed);
             prop_assert!((a + an).abs() <= 1e-9 * (1.0 + a.abs()));

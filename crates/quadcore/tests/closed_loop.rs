@@ -90,3 +90,39 @@ fn defaults_do_not_chatter() {
         assert!(c <= 0.02, "{kind:?}: chatter {c} N·m per step");
     }
 }
+
+/// The defaults' ISE (x, y, z) before the sliding-mode laws' powers moved from `libm::pow` to
+/// `quadcore::power` (commit 88fb9d3, printed with `{:?}`): the new kernel may move the last
+/// bits (relative 1e-16 per power, ≤ 1.3e-10 in the 40 s ISE), not the results. PD+ESO and
+/// PID-PID read no power in their laws (the surface they report only), so theirs are unchanged.
+#[test]
+fn ise_of_the_defaults_is_that_of_libm_pow_to_1e_9() {
+    let before: [(ControllerKind, [f64; 3]); 4] = [
+        (
+            ControllerKind::Cgnftsmc,
+            [1.0832189949743511, 0.030831912767742473, 2.628408173854137],
+        ),
+        (
+            ControllerKind::Nftsmc,
+            [1.157878051864593, 0.05204879481715714, 11.041109965617572],
+        ),
+        (
+            ControllerKind::PdEso,
+            [0.8147088223457195, 0.04011595022980592, 1.9288711777507477],
+        ),
+        (
+            ControllerKind::PidPid,
+            [0.7763093906153886, 0.03903063177396314, 1.795091585059252],
+        ),
+    ];
+    for (kind, ise) in before {
+        let r = run(kind, false);
+        for (i, (now, then)) in r.ise.iter().zip(ise).enumerate() {
+            let rel = (now - then).abs() / then;
+            assert!(
+                rel <= 1e-9,
+                "{kind:?} ISE[{i}] {now} vs {then} (relative {rel:e})"
+            );
+        }
+    }
+}
