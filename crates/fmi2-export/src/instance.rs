@@ -202,16 +202,20 @@ fn set_refusal<M>(var: &Variable<M>, state: State) -> Option<&'static str> {
 }
 
 fn lookup<M: Model>(ctx: &Ctx, vr: u32) -> Result<&'static Variable<M>, Status> {
-    match M::variables().get(vr as usize) {
-        Some(v) => Ok(v),
-        None => Err(ctx.report(
-            Status::Error,
-            format_args!(
-                "unknown value reference {vr} (model {})",
-                M::MODEL_IDENTIFIER
-            ),
-        )),
-    }
+    M::variables()
+        .get(vr as usize)
+        .ok_or_else(|| unknown::<M>(ctx, vr))
+}
+
+/// Report `vr` as unknown to `M`.
+fn unknown<M: Model>(ctx: &Ctx, vr: u32) -> Status {
+    ctx.report(
+        Status::Error,
+        format_args!(
+            "unknown value reference {vr} (model {})",
+            M::MODEL_IDENTIFIER
+        ),
+    )
 }
 
 fn mismatch<M>(ctx: &Ctx, var: &Variable<M>, expected: &str) -> Status {
@@ -288,10 +292,11 @@ impl<M: Model> ModelSlave<M> {
         if s != Status::Ok {
             return s;
         }
+        let table = M::variables();
         for (&r, o) in vr.iter().zip(out.iter_mut()) {
-            let var = match lookup::<M>(ctx, r) {
-                Ok(v) => v,
-                Err(s) => return s,
+            let var = match table.get(r as usize) {
+                Some(v) => v,
+                None => return unknown::<M>(ctx, r),
             };
             let Some((get, _)) = T::access(&var.access) else {
                 return mismatch(ctx, var, T::NAME);
@@ -322,6 +327,34 @@ impl<M: Model> ModelSlave<M> {
     /// fails with `fmi2Error` part-way also restores the parameters it had changed. Inputs stored
     /// by the call stay stored.
     fn set<T: Scalar>(&mut self, ctx: &mut Ctx, vr: &[u32], values: &[T::C]) -> Status {
+        // The fast path, for what a master sets every step: a run of finite inputs, stored
+        // with no check that cannot fail for them (an input is settable in every state, never
+        // validated, only marks the outputs stale). The general path below takes the rest of
+        // the call from the first value that is anything else, as if it had stored the run.
+        let table = M::variables();
+        let mut done = 0;
+        for (&r, &c) in vr.iter().zip(values.iter()) {
+            let Some(var) = table.get(r as usize) else {
+                break;
+            };
+            let (Causality::Input, Some((_, Some(set)))) = (var.causality, T::access(&var.access))
+            else {
+                break;
+            };
+            if var.variability == Variability::Constant {
+                break;
+            }
+            let v = T::from_c(c);
+            if !v.is_finite() {
+                break;
+            }
+            set(&mut self.model, v);
+            done += 1;
+        }
+        if done > 0 {
+            ctx.stale = true;
+        }
+        let (vr, values) = (&vr[done.min(vr.len())..], &values[done.min(values.len())..]);
         let mut worst = Status::Ok;
         // Parameters changed while stepping. Allocated only when a
         // call sets a parameter after initialization, never for inputs.

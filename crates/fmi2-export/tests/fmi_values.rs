@@ -216,3 +216,43 @@ fn integer_and_boolean_roundtrip() {
     }
     assert_eq!(out, [1.25, 1.25]);
 }
+
+/// One call setting several values: the run of inputs at its start (the glue's fast path) and
+/// what follows (the general path) keep the rules of single calls, in order.
+#[test]
+fn a_call_mixing_inputs_and_other_values_keeps_the_rules() {
+    let set = |f: &Fmu, vr: &[u32], v: &[f64]| unsafe {
+        fmi2SetReal(f.c, vr.as_ptr(), vr.len(), v.as_ptr())
+    };
+    let (u, k, y) = (Integrator::VR_U, Integrator::VR_K, Integrator::VR_Y);
+    // Inputs, then a tunable parameter: both stored, the parameter applied (ky = k·u = 3·5).
+    let mut f = Fmu::initialized::<Integrator>();
+    assert_eq!(set(&f, &[u, u, k], &[2.0, 5.0, 3.0]), OK);
+    assert_eq!(
+        f.real(Integrator::VR_KY),
+        15.0,
+        "the last u of the call, and k"
+    );
+    assert_eq!(f.step(H), OK);
+    // An input, a NaN input (discarded), an input: Discard, the last finite one stored.
+    let f = Fmu::initialized::<Integrator>();
+    assert_eq!(set(&f, &[u, u, u], &[2.0, f64::NAN, 7.0]), DISCARD);
+    f.assert_logged("u: value NaN is not finite");
+    let k0 = f.real(k);
+    assert_eq!(f.real(Integrator::VR_KY), k0 * 7.0);
+    // An input, a tunable, an output: Error, the input stays stored, the tunable is put back.
+    let f = Fmu::initialized::<Integrator>();
+    assert_eq!(set(&f, &[u, k, y], &[4.0, 9.0, 0.0]), ERROR);
+    f.assert_logged("only inputs and parameters can be set");
+    assert_eq!(f.real(k), k0, "k put back");
+    assert_eq!(
+        f.real(Integrator::VR_KY),
+        k0 * 4.0,
+        "the input stays stored"
+    );
+    // An input, then an unknown value reference: Error, the input stored.
+    let f = Fmu::initialized::<Integrator>();
+    assert_eq!(set(&f, &[u, 999], &[6.0, 1.0]), ERROR);
+    f.assert_logged("unknown value reference 999");
+    assert_eq!(f.real(Integrator::VR_KY), k0 * 6.0);
+}
