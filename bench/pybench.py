@@ -445,13 +445,18 @@ def section_dask(workers: list[int], evaluations: int, stop: float, repeat: int)
 
 # --------------------------------------------------------------------------- main
 def main(argv: Sequence[str] | None = None) -> int:
+    global FMU_DIR
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--quick", action="store_true", help="tiny sizes (smoke test)")
     parser.add_argument("--repeat", type=int, default=None, help="rounds per section")
     parser.add_argument("--only", nargs="*", default=None,
                         choices=("loop", "steps", "substeps", "dask"))
     parser.add_argument("--out", type=Path, default=ROOT / "bench" / "results" / "python.json")
+    parser.add_argument("--fmu-dir", type=Path, default=ROOT / "target" / "fmu",
+                        help="our FMUs (default target/fmu; make bench also measures the "
+                             "baseline's, target/bench/baseline/fmu)")
     args = parser.parse_args(argv)
+    FMU_DIR = args.fmu_dir.resolve()
     quick = args.quick
     repeat = args.repeat or (2 if quick else 5)
     sections = args.only or ["loop", "steps", "substeps", "dask"]
