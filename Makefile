@@ -3,9 +3,9 @@
 #                else it says it skipped it) and run the paper's four-controller comparison.
 #                Needs no root: only a Python venv in .venv with the pinned requirements.
 #   make test    set up, build the FMUs for linux64 and win64, run every test. Set-up is
-#                idempotent: rustup targets, Debian's mingw-w64 and valgrind (installed with
-#                apt-get when missing and run as root; otherwise make test fails saying what to
-#                install), the venv.
+#                idempotent and all of it is here (.ci/run only calls make test): the Debian
+#                packages of SYSTEM_NEEDS (installed with apt-get when missing and run as root;
+#                otherwise make test fails saying what to install), the rustup targets, the venv.
 
 VENV    := .venv
 PY      := $(VENV)/bin/python
@@ -16,34 +16,60 @@ FUZZ_BIN := target/release/fuzz-fmi
 FUZZ_SECONDS ?= 1200
 FUZZ_SEED    ?= 1
 
-.PHONY: paper test setup toolchain venv fmu embedded lint rust-test python-test xml clean \
+.PHONY: paper test setup system toolchain venv fmu embedded lint rust-test python-test xml clean \
         fuzz-build fuzz-smoke fuzz memcheck wine-check wine-test bench bench-fmu
 
 paper: venv
 	./build-fmu --platforms auto
 	$(PY) -m quadfmu paper
 
-test: setup wine-check lint rust-test embedded fmu memcheck wine-test fuzz-smoke python-test
+test: setup lint rust-test embedded fmu memcheck wine-test fuzz-smoke python-test
 
-setup: toolchain venv
+setup: system toolchain venv
 
-# `require COMMAND, DEBIAN-PACKAGE, WHY`: install the package with apt-get when the command is
-# missing and we are root; otherwise fail, saying what to install (make test builds and tests
-# everything, so nothing is skipped here).
+# The system packages make test needs that a bare Debian 12 image lacks: the one list of them
+# (.ci/run installs none), as COMMAND=DEBIAN-PACKAGE. Everything else make test runs is on the
+# bare image (tests/bare-image-commands.txt); tests/python/test_setup.py checks that every
+# command it runs is in one of the two.
+# The win64 FMU binary (cargo's linker for x86_64-pc-windows-gnu, .cargo/config.toml; make paper
+# does without) and wine-test's host exe and its look at the DLL's imports and symbols.
+MINGW_NEEDS := x86_64-w64-mingw32-gcc=gcc-mingw-w64-x86-64 \
+               x86_64-w64-mingw32-objdump=binutils-mingw-w64-x86-64 \
+               x86_64-w64-mingw32-nm=binutils-mingw-w64-x86-64
+# make memcheck (on the bare image too).
+VALGRIND_NEEDS := valgrind=valgrind
+# make wine-test: Debian 12's Wine 8.0, 64-bit only (wine64 has no command of its own on PATH),
+# without the X/audio/font recommends.
+WINE_NEEDS := wine=wine wineserver=wine wineboot=wine /usr/lib/wine/wine64=wine64
+SYSTEM_NEEDS := $(MINGW_NEEDS) $(VALGRIND_NEEDS) $(WINE_NEEDS)
+
+# `require NEEDS` (COMMAND=PACKAGE words): does nothing when every command is there. Else, as
+# root with apt-get, installs the packages of the missing commands, all at once (one apt-get
+# update, one apt-get install, without recommends; waiting for another apt's lock), then looks
+# for the commands again; otherwise fails, naming the commands and what to install.
 define require
-	@command -v $(1) >/dev/null || { \
-	  if [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null; then \
-	    apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y $(2); \
-	  else \
-	    echo "make: $(1) is missing: $(3) needs it; install $(2) (as root: apt-get install $(2))" >&2; \
-	    exit 1; \
-	  fi; }
+	@missing() { for n in $(1); do command -v "$${n%%=*}" >/dev/null || echo "$$n"; done; }; \
+	cmds() { missing | sed 's/=.*//' | paste -sd' '; }; \
+	[ -n "$$(missing)" ] || exit 0; \
+	cmds=$$(cmds); pkgs=$$(missing | sed 's/^[^=]*=//' | sort -u | paste -sd' '); \
+	if [ "$$(id -u)" != 0 ] || ! command -v apt-get >/dev/null; then \
+	  echo "make: missing: $$cmds, which make test needs. Run it as root (it installs them" \
+	       "with apt-get), or install them: apt-get install --no-install-recommends $$pkgs" >&2; \
+	  exit 1; \
+	fi; \
+	echo "make: installing $$pkgs (for $$cmds; apt-get, without recommends)"; \
+	apt-get -o DPkg::Lock::Timeout=600 update -q && \
+	  DEBIAN_FRONTEND=noninteractive apt-get -o DPkg::Lock::Timeout=600 install -y -q \
+	    --no-install-recommends $$pkgs || exit 1; \
+	[ -z "$$(missing)" ] || \
+	  { echo "make: still missing after apt-get install $$pkgs: $$(cmds)" >&2; exit 1; }
 endef
+
+system:
+	$(call require,$(SYSTEM_NEEDS))
 
 toolchain:
 	rustup target add $(EMBEDDED_TARGET) x86_64-pc-windows-gnu
-	$(call require,x86_64-w64-mingw32-gcc,gcc-mingw-w64-x86-64,make test (the win64 FMU binary; make paper does without))
-	$(call require,valgrind,valgrind,make test (make memcheck))
 
 venv: $(VENV)/.installed
 
@@ -92,6 +118,7 @@ fuzz: fuzz-build
 # from C (tests/native/fmu_memcheck.c) on the shipped linux64 binary under valgrind memcheck:
 # any invalid access or leak fails.
 memcheck: fmu
+	$(call require,$(VALGRIND_NEEDS))
 	gcc -O1 -g -Wall -Wextra -Werror -o target/fmu_memcheck tests/native/fmu_memcheck.c -ldl -lm
 	valgrind --error-exitcode=99 --leak-check=full --show-leak-kinds=definite,indirect,possible \
 	  --errors-for-leak-kinds=definite,indirect,possible \
@@ -101,12 +128,10 @@ memcheck: fmu
 # README, "The win64 binary": the packaged win64 DLLs (controller, plant) driven by the C host
 # tests/native/fmu_smoke.c under Wine, headless (prefix in target/wine/prefix), for all four laws,
 # compared bit for bit with the same host on the linux64 binaries; with a test-only
-# bcryptprimitives.dll shim for Debian 12's Wine 8.0. Installs nothing: wine-check says what is
-# missing (.ci/run installs it).
+# bcryptprimitives.dll shim for Debian 12's Wine 8.0. wine-check: Wine and mingw-w64, by the
+# same rule as make test's set-up (installed as root when missing, else make fails naming them).
 wine-check:
-	@command -v wine >/dev/null && command -v wineserver >/dev/null || \
-	  { echo "make test runs the win64 binary under Wine, which is missing:" \
-	         "apt-get install --no-install-recommends wine wine64 (as .ci/run does)" >&2; exit 1; }
+	$(call require,$(WINE_NEEDS) $(MINGW_NEEDS))
 
 wine-test: wine-check fmu
 	tests/native/wine-compare.sh

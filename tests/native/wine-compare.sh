@@ -9,7 +9,8 @@
 #
 # Wine 8.0 (Debian 12) lacks bcryptprimitives.dll, which Rust's std imports; the test-only shim
 # tests/native/bcryptprimitives_shim.c is built beside the host exe (README, "The win64 binary").
-# Installs nothing: needs gcc, x86_64-w64-mingw32-gcc, python3, and Debian's wine + wine64.
+# Installs nothing (make wine-check, and make test's set-up, install mingw-w64 and Wine as
+# root): needs gcc, x86_64-w64-mingw32-gcc, python3, and Debian's wine + wine64.
 #
 # env: WINE_TEST_STEPS (default 5000, h = 1 ms), WINE_TEST_LAWS (default "1 2 3 4")
 set -euo pipefail
@@ -29,7 +30,7 @@ need gcc "apt-get install gcc"
 need x86_64-w64-mingw32-gcc "apt-get install gcc-mingw-w64-x86-64"
 need x86_64-w64-mingw32-objdump "apt-get install binutils-mingw-w64-x86-64"
 need python3 "apt-get install python3"
-need wine "apt-get install --no-install-recommends wine wine64 (as .ci/run does)"
+need wine "apt-get install --no-install-recommends wine wine64 (make wine-check does, as root)"
 need wineserver "apt-get install --no-install-recommends wine wine64"
 for m in "${MODELS[@]}"; do
     [ -f "target/fmu/$m.fmu" ] || fail "target/fmu/$m.fmu missing: run ./build-fmu first"
