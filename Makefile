@@ -137,19 +137,26 @@ wine-test: wine-check fmu
 	tests/native/wine-compare.sh
 
 # BENCHMARKS.md: native (criterion, BENCH_ROUNDS rounds) and Python benchmarks (interleaved),
-# profiles, then bench/results/*.json, bench/results/summary.md and docs/img/bench_*.png.
-# Not part of `make test` (about 15 minutes); the smoke versions are (cargo test --benches,
-# tests/python/test_bench.py).
+# instruction counts (callgrind), profiles, then bench/results/*.json, bench/results/summary.md
+# and docs/img/bench_*.png. Every figure before and after in the same run: bench/baseline.sh
+# builds BENCH_BASELINE (the commit before issue 18's arithmetic; BENCH_BASELINE=none for one
+# column) beside the tree. Not part of `make test` (about 30 minutes); the smoke versions are
+# (cargo test --benches, tests/python/test_bench.py).
 BENCH_DIR    := target/bench
 BENCH_ROUNDS ?= 3
+BENCH_BASELINE ?= 88fb9d3
 bench: setup fmu bench-fmu
 	command -v perf >/dev/null || { apt-get update && DEBIAN_FRONTEND=noninteractive \
 	  apt-get install -y linux-perf; } || echo "no perf: the native profile is skipped"
 	cargo build --release --features quadsim --bin quadsim
+	BENCH_BASELINE=$(BENCH_BASELINE) bench/baseline.sh
 	BENCH_ROUNDS=$(BENCH_ROUNDS) bench/native.sh
+	if [ -d $(BENCH_DIR)/baseline/bin ]; then \
+	  $(PY) bench/pybench.py --fmu-dir $(BENCH_DIR)/baseline/fmu --out bench/results/python_before.json; \
+	else rm -f bench/results/python_before.json; fi
 	$(PY) bench/pybench.py
 	$(PY) bench/profile_loop.py
-	$(PY) bench/report.py
+	$(PY) bench/report.py --baseline $(BENCH_BASELINE)
 
 # The floor of the Python benchmarks, target/bench/fmu/Passthrough.fmu: the crate
 # crates/passthrough-fmu (our glue, a model that does no work), built and packaged as the shipped
