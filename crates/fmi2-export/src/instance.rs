@@ -354,6 +354,9 @@ impl<M: Model> ModelSlave<M> {
         if done > 0 {
             ctx.stale = true;
         }
+        if done == vr.len().min(values.len()) {
+            return Status::Ok;
+        }
         let (vr, values) = (&vr[done.min(vr.len())..], &values[done.min(values.len())..]);
         let mut worst = Status::Ok;
         // Parameters changed while stepping. Allocated only when a
