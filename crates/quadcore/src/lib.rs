@@ -3,8 +3,10 @@
 //! Per channel a tracking differentiator ([`td`]), a linear extended state observer ([`eso`]) and
 //! the corrected non-singular fast terminal sliding-mode law ([`tsm`]); the four-channel
 //! controller with its baselines ([`controller`]); the Newton–Euler plant ([`plant`]) with the
-//! corrected X mixer ([`mixer`]); the paper's benchmark scenario ([`scenario`]); and, with the
-//! `std` feature, a pure-Rust closed-loop runner ([`sim`]).
+//! corrected X mixer ([`mixer`]); the paper's benchmark scenario ([`scenario`]); the measured
+//! pose ([`sensor`]: seeded Gaussian noise from our own generator and sampler, [`noise`], the
+//! same bits on every platform); and, with the `std` feature, a pure-Rust closed-loop runner
+//! ([`sim`]).
 //!
 //! Conventions (SPEC §1): z up, ZYX Euler angles, errors `e = reference − measurement`,
 //! `sign(0) = 0`, SI units. The crate is `no_std` so that the code that runs in the FMU can fly on
@@ -17,9 +19,11 @@ pub mod error;
 pub mod eso;
 pub mod math;
 pub mod mixer;
+pub mod noise;
 pub mod pid;
 pub mod plant;
 pub mod scenario;
+pub mod sensor;
 #[cfg(feature = "std")]
 pub mod sim;
 pub mod td;
