@@ -10,7 +10,8 @@
 VENV    := .venv
 PY      := $(VENV)/bin/python
 EMBEDDED_TARGET := thumbv7em-none-eabihf
-FMUS    := target/fmu/QuadrotorController.fmu target/fmu/QuadrotorPlant.fmu target/fmu/QuadrotorScenario.fmu
+FMUS    := target/fmu/QuadrotorController.fmu target/fmu/QuadrotorPlant.fmu target/fmu/QuadrotorScenario.fmu \
+           target/fmu/QuadrotorSensor.fmu
 LINUX_SO := target/x86_64-unknown-linux-gnu/release/libquadrotor_fmu.so
 FUZZ_BIN := target/release/fuzz-fmi
 FUZZ_SECONDS ?= 1200
@@ -96,7 +97,8 @@ memcheck: fmu
 	valgrind --error-exitcode=99 --leak-check=full --show-leak-kinds=definite,indirect,possible \
 	  --errors-for-leak-kinds=definite,indirect,possible \
 	  target/fmu_memcheck $(LINUX_SO) 100 200 modelDescription/QuadrotorController.xml \
-	  modelDescription/QuadrotorPlant.xml modelDescription/QuadrotorScenario.xml
+	  modelDescription/QuadrotorPlant.xml modelDescription/QuadrotorScenario.xml \
+	  modelDescription/QuadrotorSensor.xml
 
 # README, "The win64 binary": the packaged win64 DLLs (controller, plant) driven by the C host
 # tests/native/fmu_smoke.c under Wine, headless (prefix in target/wine/prefix), for all four laws,

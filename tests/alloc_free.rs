@@ -10,7 +10,7 @@ use std::cell::Cell;
 
 use quadrotor_fmu::fmi::model::Model;
 use quadrotor_fmu::fmi::test_models::Echo;
-use quadrotor_fmu::models::{Controller, Plant, Scenario};
+use quadrotor_fmu::models::{Controller, Plant, Scenario, Sensor};
 use support::*;
 
 struct Counting;
@@ -179,6 +179,36 @@ fn scenario_steps_allocate_nothing() {
             });
             let n = steps::<Scenario>(&mut s, &vin, inputs);
             assert_eq!(n, 0, "scenario {code}: {n} allocations");
+        }
+    }
+}
+
+#[test]
+fn sensor_steps_allocate_nothing() {
+    let vin = vrs::<Sensor, 12>(&POSE_AND_RATES);
+    let inputs = |k: usize, v: &mut [f64]| {
+        let t = k as f64 * H;
+        for (i, x) in v.iter_mut().enumerate() {
+            *x = (t * (i + 1) as f64).sin();
+        }
+    };
+    for logging_on in [false, true] {
+        // Pass-through (the defaults), then noise and bias on every axis.
+        for (sigma, bias) in [(0.0, 0.0), (1e-3, 1e-2)] {
+            let mut s = Inst::ready::<Sensor>(logging_on, |i| {
+                for axis in POSE_AND_RATES {
+                    i.set(
+                        &[
+                            vr::<Sensor>(&format!("sigma.{axis}")),
+                            vr::<Sensor>(&format!("bias.{axis}")),
+                        ],
+                        &[sigma, bias],
+                    );
+                }
+                i.set_integer(vr::<Sensor>("seed"), 77);
+            });
+            let n = steps::<Sensor>(&mut s, &vin, inputs);
+            assert_eq!(n, 0, "sensor sigma {sigma}: {n} allocations");
         }
     }
 }

@@ -21,7 +21,7 @@ use std::collections::{BTreeMap, BTreeSet};
 
 use quadrotor_fmu::fmi::model::{Access, Causality, Dependencies, Model, Variable};
 use quadrotor_fmu::fmi::test_models::{Echo, Integrator};
-use quadrotor_fmu::models::{Controller, Plant, Scenario};
+use quadrotor_fmu::models::{Controller, Plant, Scenario, Sensor};
 
 /// SplitMix64: a small deterministic generator (no dependency for a test).
 struct Rng(u64);
@@ -448,6 +448,12 @@ fn plant_dependencies_are_exact() {
 fn scenario_dependencies_are_exact() {
     check_outputs::<Scenario>(100, 5);
     check_initial_unknowns::<Scenario>(300, 6);
+}
+
+#[test]
+fn sensor_dependencies_are_exact() {
+    check_outputs::<Sensor>(100, 13);
+    check_initial_unknowns::<Sensor>(100, 14);
 }
 
 #[test]

@@ -37,7 +37,7 @@ use quadrotor_fmu::fmi::registry::all_models;
 use quadrotor_fmu::fmi::test_models::{Echo, Integrator};
 use quadrotor_fmu::fmi::testing::TestLogger;
 use quadrotor_fmu::fmi::types::*;
-use quadrotor_fmu::models::{Controller, Plant, Scenario};
+use quadrotor_fmu::models::{Controller, Plant, Scenario, Sensor};
 
 /// What the harness knows of a model: its GUID and its variables' value references and types.
 struct ModelInfo {
@@ -1362,6 +1362,7 @@ fn main() {
         info::<Controller>(),
         info::<Plant>(),
         info::<Scenario>(),
+        info::<Sensor>(),
         info::<Integrator>(),
         info::<Echo>(),
     ];

@@ -16,18 +16,22 @@ const WIRING: DocSection = DocSection {
     id: "wiring",
     title: "The closed loop",
     body: concat!(
-        "<p>The three FMUs <code>QuadrotorScenario</code>, <code>QuadrotorController</code> and ",
-        "<code>QuadrotorPlant</code> close the loop by name: every input is fed by the output of ",
-        "the same name of another FMU (the scenario's reference and disturbances, the plant's ",
-        "pose and rates, the controller's command). Any FMU may be replaced by your own source ",
-        "of the same signals. <code>QuadrotorLoop.fmu</code> (an FMU container) and ",
+        "<p>The four FMUs <code>QuadrotorScenario</code>, <code>QuadrotorSensor</code>, ",
+        "<code>QuadrotorController</code> and <code>QuadrotorPlant</code> close the loop by name: ",
+        "every input is fed by the output of the same name of another FMU (the scenario's ",
+        "reference and disturbances, the plant's pose and rates, the controller's command), except ",
+        "the controller's pose and rate inputs, which the sensor's <code>measured.&lt;name&gt;</code> ",
+        "outputs feed (the scenario's metrics see the true pose). Any FMU may be replaced by your ",
+        "own source of the same signals; with its default parameters the sensor passes the true ",
+        "values through bit for bit. <code>QuadrotorLoop.fmu</code> (an FMU container) and ",
         "<code>QuadrotorLoop.ssp</code> (SSP 1.0) ship this wiring ready made.</p>\n",
         include_str!("../../docs/img/wiring.svg"),
-        "<p>Step every FMU with the same communication step h. The controller has direct ",
-        "feedthrough and the plant and scenario have none, so a master that orders by ",
-        "dependencies (plant and scenario outputs, then controller, then plant inputs) has no ",
-        "delay; a Jacobi master (every FMU stepped on the outputs of the previous step: ",
-        "libcosim, fmpy's SSP master) applies the command one step late.</p>"
+        "<p>Step every FMU with the same communication step h. The sensor and the controller have ",
+        "direct feedthrough and the plant and scenario have none, so a master that orders by ",
+        "dependencies (plant and scenario outputs, then sensor, then controller, then plant ",
+        "inputs) has no delay; a Jacobi master (every FMU stepped on the outputs of the previous ",
+        "step: libcosim, fmpy's SSP master) measures the pose one step late and applies the ",
+        "command one step late.</p>"
     ),
 };
 
@@ -249,6 +253,40 @@ const SCENARIO_SAMPLING: &str = concat!(
     "samples by one step.</p>"
 );
 
+const SENSOR_ABOUT: &str = concat!(
+    "<p>The measured pose: between the plant and the controller, it adds to each of the twelve ",
+    "true values (inputs <code>x y z phi theta psi vx vy vz phi_dot theta_dot psi_dot</code>, the ",
+    "plant's outputs) a constant bias and Gaussian noise, and outputs the sum as ",
+    "<code>measured.x</code> … <code>measured.psi_dot</code>, which feed the controller's inputs of ",
+    "the same axis. Per axis <code class=\"var\">sigma.x</code> … <code class=\"var\">sigma.psi_dot</code> ",
+    "(standard deviation) and <code class=\"var\">bias.x</code> … <code class=\"var\">bias.psi_dot</code>; ",
+    "<code class=\"var\">seed</code> selects the noise stream. With every sigma and bias 0 (the ",
+    "default) the outputs are the inputs, bit for bit.</p>"
+);
+
+const SENSOR_NOISE: &str = concat!(
+    "<pre>",
+    "measured.a(t_k) = a(t_k) + bias.a + sigma.a·z(12k + i)     a = the i-th axis, i = 0 … 11\n",
+    "z(0), z(1), … : N(0, 1) by Marsaglia's polar method over xoshiro256**, seeded by SplitMix64(seed)",
+    "</pre>",
+    "<p>Twelve deviates per communication step, in the axis order above, whatever the sigmas: the ",
+    "noise on one axis does not change when another axis's sigma does. The generator is integer ",
+    "arithmetic and the sampler uses only IEEE operations, <code>sqrt</code> and a logarithm ",
+    "compiled into the binary, so the linux64 and win64 binaries give the same numbers for the ",
+    "same seed. No latency is modelled.</p>"
+);
+
+const SENSOR_SAMPLING: &str = concat!(
+    "<p>Direct feedthrough, sampled once per step: the outputs are the inputs as last set plus ",
+    "the error of the current sample. <code>fmi2DoStep(t_k, h)</code> ends sample k and draws ",
+    "sample k + 1 but leaves the outputs as they are (zero-order hold), so a master may read them ",
+    "either after setting the inputs of t_k or after the step: both give the measurement of ",
+    "t_k. Set the inputs once per step (the error changes only at a step). The stream restarts ",
+    "from <code class=\"var\">seed</code> at initialisation, at <code>fmi2Reset</code> and in a ",
+    "new instance; the FMU state (get, set, serialize) carries it. The sigmas and biases are ",
+    "tunable (they scale the same stream from the next output on); the seed is fixed.</p>"
+);
+
 /// `QuadrotorController`'s page.
 pub const CONTROLLER: Documentation = Documentation {
     sections: &[
@@ -336,4 +374,35 @@ pub const SCENARIO: Documentation = Documentation {
     ],
     parameter_groups: &[],
     other_parameters: "Scenario and metric windows",
+};
+
+/// `QuadrotorSensor`'s page.
+pub const SENSOR: Documentation = Documentation {
+    sections: &[
+        DocSection {
+            id: "about",
+            title: "What it does",
+            body: SENSOR_ABOUT,
+        },
+        WIRING,
+        DocSection {
+            id: "laws",
+            title: "Noise model",
+            body: SENSOR_NOISE,
+        },
+        DocSection {
+            id: "sampling",
+            title: "Sampling",
+            body: SENSOR_SAMPLING,
+        },
+        status!(
+            "<li><code>fmi2Discard</code> from <code>fmi2Set*</code> also for a negative sigma or ",
+            "one above 1e6, or a bias beyond ±1e6: the message names the variable.</li>",
+        ),
+    ],
+    parameter_groups: &[
+        ("sigma.", "Noise (standard deviation per axis)"),
+        ("bias.", "Bias per axis"),
+    ],
+    other_parameters: "Noise stream",
 };

@@ -1,15 +1,17 @@
-//! The shipped models: controller, plant and scenario source. Each wraps the `quadcore` types
-//! (which know nothing of FMI) and declares its FMI variables once, in a table built by
-//! [`fmi2_export::table::Table`].
+//! The shipped models: controller, plant, scenario source and pose sensor. Each wraps the
+//! `quadcore` types (which know nothing of FMI) and declares its FMI variables once, in a table
+//! built by [`fmi2_export::table::Table`].
 
 pub mod controller;
 pub mod doc;
 pub mod plant;
 pub mod scenario;
+pub mod sensor;
 
 pub use controller::Controller;
 pub use plant::Plant;
 pub use scenario::Scenario;
+pub use sensor::Sensor;
 
 use crate::fmi::model::ModelError;
 use quadcore::ParamError;

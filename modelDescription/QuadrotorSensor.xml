@@ -1,0 +1,206 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="QuadrotorSensor" guid="{6e0c2a94-51d7-4b8e-93f2-7a1d4c5b8e06}" description="Quadrotor pose sensor: the true pose and rates plus a constant bias and seeded Gaussian noise per axis, one sample per communication step" author="Quadrotor FMU developers" version="0.1.0" copyright="Copyright (c) Quadrotor FMU developers" license="MIT OR Apache-2.0" generationTool="quadrotor-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="QuadrotorSensor" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Informational messages"/>
+    <Category name="logStatusWarning" description="Function calls returning fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Function calls returning fmi2Discard"/>
+    <Category name="logStatusError" description="Function calls returning fmi2Error"/>
+    <Category name="logStatusFatal" description="Function calls returning fmi2Fatal"/>
+    <Category name="logAll" description="All of the above"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="40" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="x" valueReference="0" description="true position x (the plant&apos;s output)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y" valueReference="1" description="true position y (the plant&apos;s output)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="z" valueReference="2" description="true position z (up) (the plant&apos;s output)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi" valueReference="3" description="true roll (the plant&apos;s output)" causality="input" variability="continuous">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta" valueReference="4" description="true pitch (the plant&apos;s output)" causality="input" variability="continuous">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi" valueReference="5" description="true yaw (the plant&apos;s output)" causality="input" variability="continuous">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vx" valueReference="6" description="true velocity x (the plant&apos;s output)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vy" valueReference="7" description="true velocity y (the plant&apos;s output)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vz" valueReference="8" description="true velocity z (the plant&apos;s output)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi_dot" valueReference="9" description="true roll rate (the plant&apos;s output)" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_dot" valueReference="10" description="true pitch rate (the plant&apos;s output)" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi_dot" valueReference="11" description="true yaw rate (the plant&apos;s output)" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="measured.x" valueReference="12" description="measured position x: x + bias.x + sigma.x times this step&apos;s standard normal deviate (exactly x when that error is 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="measured.y" valueReference="13" description="measured position y: y + bias.y + sigma.y times this step&apos;s standard normal deviate (exactly y when that error is 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="measured.z" valueReference="14" description="measured position z (up): z + bias.z + sigma.z times this step&apos;s standard normal deviate (exactly z when that error is 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="measured.phi" valueReference="15" description="measured roll: phi + bias.phi + sigma.phi times this step&apos;s standard normal deviate (exactly phi when that error is 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="measured.theta" valueReference="16" description="measured pitch: theta + bias.theta + sigma.theta times this step&apos;s standard normal deviate (exactly theta when that error is 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="measured.psi" valueReference="17" description="measured yaw: psi + bias.psi + sigma.psi times this step&apos;s standard normal deviate (exactly psi when that error is 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="measured.vx" valueReference="18" description="measured velocity x: vx + bias.vx + sigma.vx times this step&apos;s standard normal deviate (exactly vx when that error is 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="measured.vy" valueReference="19" description="measured velocity y: vy + bias.vy + sigma.vy times this step&apos;s standard normal deviate (exactly vy when that error is 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="measured.vz" valueReference="20" description="measured velocity z: vz + bias.vz + sigma.vz times this step&apos;s standard normal deviate (exactly vz when that error is 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="measured.phi_dot" valueReference="21" description="measured roll rate: phi_dot + bias.phi_dot + sigma.phi_dot times this step&apos;s standard normal deviate (exactly phi_dot when that error is 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="measured.theta_dot" valueReference="22" description="measured pitch rate: theta_dot + bias.theta_dot + sigma.theta_dot times this step&apos;s standard normal deviate (exactly theta_dot when that error is 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="measured.psi_dot" valueReference="23" description="measured yaw rate: psi_dot + bias.psi_dot + sigma.psi_dot times this step&apos;s standard normal deviate (exactly psi_dot when that error is 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="sigma.x" valueReference="24" description="standard deviation of the Gaussian noise on the position x, in [0, 1e6] (0: none)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="sigma.y" valueReference="25" description="standard deviation of the Gaussian noise on the position y, in [0, 1e6] (0: none)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="sigma.z" valueReference="26" description="standard deviation of the Gaussian noise on the position z (up), in [0, 1e6] (0: none)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="sigma.phi" valueReference="27" description="standard deviation of the Gaussian noise on the roll, in [0, 1e6] (0: none)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="sigma.theta" valueReference="28" description="standard deviation of the Gaussian noise on the pitch, in [0, 1e6] (0: none)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="sigma.psi" valueReference="29" description="standard deviation of the Gaussian noise on the yaw, in [0, 1e6] (0: none)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="sigma.vx" valueReference="30" description="standard deviation of the Gaussian noise on the velocity x, in [0, 1e6] (0: none)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="sigma.vy" valueReference="31" description="standard deviation of the Gaussian noise on the velocity y, in [0, 1e6] (0: none)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="sigma.vz" valueReference="32" description="standard deviation of the Gaussian noise on the velocity z, in [0, 1e6] (0: none)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="sigma.phi_dot" valueReference="33" description="standard deviation of the Gaussian noise on the roll rate, in [0, 1e6] (0: none)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="sigma.theta_dot" valueReference="34" description="standard deviation of the Gaussian noise on the pitch rate, in [0, 1e6] (0: none)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="sigma.psi_dot" valueReference="35" description="standard deviation of the Gaussian noise on the yaw rate, in [0, 1e6] (0: none)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="bias.x" valueReference="36" description="constant error added to the position x, in [-1e6, 1e6]" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="bias.y" valueReference="37" description="constant error added to the position y, in [-1e6, 1e6]" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="bias.z" valueReference="38" description="constant error added to the position z (up), in [-1e6, 1e6]" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="bias.phi" valueReference="39" description="constant error added to the roll, in [-1e6, 1e6]" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="bias.theta" valueReference="40" description="constant error added to the pitch, in [-1e6, 1e6]" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="bias.psi" valueReference="41" description="constant error added to the yaw, in [-1e6, 1e6]" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="bias.vx" valueReference="42" description="constant error added to the velocity x, in [-1e6, 1e6]" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="bias.vy" valueReference="43" description="constant error added to the velocity y, in [-1e6, 1e6]" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="bias.vz" valueReference="44" description="constant error added to the velocity z, in [-1e6, 1e6]" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="bias.phi_dot" valueReference="45" description="constant error added to the roll rate, in [-1e6, 1e6]" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="bias.theta_dot" valueReference="46" description="constant error added to the pitch rate, in [-1e6, 1e6]" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="bias.psi_dot" valueReference="47" description="constant error added to the yaw rate, in [-1e6, 1e6]" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="seed" valueReference="48" description="seed of the noise stream (its 32 bits; xoshiro256** seeded by SplitMix64, polar-method normals: the same numbers on every platform)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="13" dependencies="1"/>
+      <Unknown index="14" dependencies="2"/>
+      <Unknown index="15" dependencies="3"/>
+      <Unknown index="16" dependencies="4"/>
+      <Unknown index="17" dependencies="5"/>
+      <Unknown index="18" dependencies="6"/>
+      <Unknown index="19" dependencies="7"/>
+      <Unknown index="20" dependencies="8"/>
+      <Unknown index="21" dependencies="9"/>
+      <Unknown index="22" dependencies="10"/>
+      <Unknown index="23" dependencies="11"/>
+      <Unknown index="24" dependencies="12"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="13" dependencies="1 25 37 49"/>
+      <Unknown index="14" dependencies="2 26 38 49"/>
+      <Unknown index="15" dependencies="3 27 39 49"/>
+      <Unknown index="16" dependencies="4 28 40 49"/>
+      <Unknown index="17" dependencies="5 29 41 49"/>
+      <Unknown index="18" dependencies="6 30 42 49"/>
+      <Unknown index="19" dependencies="7 31 43 49"/>
+      <Unknown index="20" dependencies="8 32 44 49"/>
+      <Unknown index="21" dependencies="9 33 45 49"/>
+      <Unknown index="22" dependencies="10 34 46 49"/>
+      <Unknown index="23" dependencies="11 35 47 49"/>
+      <Unknown index="24" dependencies="12 36 48 49"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
