@@ -1,20 +1,24 @@
-"""``QuadrotorLoop.fmu``: scenario → controller ↔ plant as one FMU Container, and a Python evaluator.
+"""``QuadrotorLoop.fmu``: scenario → controller ↔ sensor ↔ plant as one FMU Container, and a Python
+evaluator.
 
 The container is built by fmu-manipulation-toolbox's ``fmucontainer`` (pinned in
 requirements.txt) from a JSON description that :func:`container_description` derives from the
-three FMUs' modelDescriptions; :func:`build_loop` (``python -m quadfmu.container``, called at the
+four FMUs' modelDescriptions; :func:`build_loop` (``python -m quadfmu.container``, called at the
 end of ``./build-fmu``) writes ``target/fmu/QuadrotorLoop.fmu`` and, beside it, the description
 ``QuadrotorLoop.json`` (``fmucontainer -fmu-directory target/fmu -container QuadrotorLoop.json``
 builds the same container, up to the normalisation below).
 
 Container (FMI 2.0 co-simulation, no master of ours)
   * Sequential mode, fixed inner step 1 ms, embedded FMUs stepped in the order
-    :data:`ORDER` = controller, scenario, plant.
+    :data:`ORDER` = sensor, controller, scenario, plant.
   * Links: every input of an embedded FMU is fed by the one output of another embedded FMU with
     the same name and type (scenario ``x_ref y_ref z_ref psi_ref`` → controller, scenario ``d_*``
-    → plant, plant pose and rates → controller, plant pose → scenario, controller
-    ``thrust tau_* omega_*`` → plant, controller ``thrust tau_*`` → scenario). An input without a
-    feeder, or with two, is an error.
+    → plant, plant pose and rates → sensor, plant pose → scenario, controller
+    ``thrust tau_* omega_*`` → plant, controller ``thrust tau_*`` → scenario), except that an
+    input ``<name>`` of a model in :data:`MEASURING` (the controller) is fed by an output
+    ``measured.<name>`` where one exists (sensor ``measured.x`` … ``measured.psi_dot`` →
+    controller ``x`` … ``psi_dot``): the controller sees the measured pose, the scenario's
+    metrics the true one. An input without a feeder, or with two, is an error.
   * Names: every variable of an embedded FMU appears on the container as ``<id>.<name>``,
     ``<id>`` = the FMU file's stem in lower case (fmucontainer's ``EmbeddedFMU.id``), except the
     scenario's metrics (:data:`METRICS` and ``peak_thrust``): container outputs under their
@@ -30,22 +34,25 @@ Schedule (fmucontainer 2.0's sequential mode, read from its C runtime and checke
 by tests/python/test_container.py): after initialisation the container propagates every FMU's
 outputs once; then at each inner step t_k, for each embedded FMU in the order of the
 description: set its inputs from the values last read from their sources, ``fmi2DoStep(t_k, h)``,
-read its outputs. Outputs are read only *after* a step. With the order controller → scenario →
-plant that gives, at t_k:
+read its outputs. Outputs are read only *after* a step. With the order sensor → controller →
+scenario → plant that gives, at t_k:
 
-  * controller: inputs y_k (plant outputs read after its previous step) and r(t_k) (likewise
-    from the scenario); its step computes u_k from them and advances the TD/ESO; the outputs read
-    after the step hold u_k (zero-order hold of the controller FMU, commit 10e62a0);
+  * sensor: inputs y_k (plant outputs read after its previous step); the outputs read after its
+    step hold the measurement of y_k with the noise of sample k (zero-order hold of the sensor
+    FMU: its step draws sample k + 1 for the next inputs), what the fmpy loop reads;
+  * controller: inputs the measured y_k and r(t_k) (read after the scenario's previous step);
+    its step computes u_k from them and advances the TD/ESO; the outputs read after the step
+    hold u_k (zero-order hold of the controller FMU, commit 10e62a0);
   * scenario: samples y_k against r(t_k) and the command u_k the plant is about to apply;
   * plant: applies u_k over [t_k, t_k + h) and gives y_{k+1}.
 
-That is the fmpy loop's plant → controller → plant order with no delay on the controller's
-feedthrough. One difference remains: the plant receives the disturbance the scenario outputs
+That is the fmpy loop's plant → sensor → controller → plant order with no delay on the sensor's
+and the controller's feedthrough. One difference remains: the plant receives the disturbance the scenario outputs
 after its step, d(t_k + h), where simulation.py applies d(t_k) (one sample early; ISE changes by
 <= 3e-5 relative on the paper scenario; with the same shift simulation.py gives the container's
 ISE to rounding). No other order is as good: plant before scenario misaligns the metrics (the
 scenario would sample y_{k+1} at t_k), scenario before controller feeds the controller r(t_k + h)
-with y_k. (Before 10e62a0 the controller's outputs read after a step were re-evaluated from the
+with y_k, the sensor after the controller would feed it the measurement of y_{k-1}. (Before 10e62a0 the controller's outputs read after a step were re-evaluated from the
 advanced state with the held inputs: a one-step state lead, ISE off by up to 3.5 %.)
 
 Normalisation (deterministic builds): the toolbox writes a fresh GUID, the build time, the user
@@ -82,17 +89,29 @@ from fmpy.fmi2 import FMU2Slave
 from .errors import FmuError, ParameterError, status_label
 from .fmu import LogCollector, Variable, _router, variable_table
 from .metrics import rms_start
-from .names import CONTROLLER_FMU, LOOP_FMU, ONLINE_METRICS, PLANT_FMU, SCENARIO_FMU
+from .names import (
+    CONTROLLER_FMU,
+    LOOP_FMU,
+    MEASURED_PREFIX,
+    ONLINE_METRICS,
+    PLANT_FMU,
+    SCENARIO_FMU,
+    SENSOR_FMU,
+)
 from .params import coerce_value
 from .paths import default_fmu_dir
 from .scenarios import SCENARIO_CODES
-from .simulation import number_of_steps
+from .simulation import number_of_steps, pose_noise_parameters
 
 #: Inner (fixed) step of the container, s.
 INNER_STEP = 1e-3
 
 #: Order in which the sequential container steps the embedded FMUs (see the module docstring).
-ORDER: tuple[str, ...] = (CONTROLLER_FMU, SCENARIO_FMU, PLANT_FMU)
+ORDER: tuple[str, ...] = (SENSOR_FMU, CONTROLLER_FMU, SCENARIO_FMU, PLANT_FMU)
+
+#: Models whose inputs are measurements: their input ``<name>`` is fed by an output
+#: ``measured.<name>`` (the sensor's) when another FMU has one, else by ``<name>``.
+MEASURING: tuple[str, ...] = (CONTROLLER_FMU,)
 
 #: The scenario's metric outputs exposed under their own names (all but ``peak_thrust``, which
 #: is exposed too, are required).
@@ -101,6 +120,7 @@ METRICS: tuple[str, ...] = tuple(m for m in ONLINE_METRICS if m != "peak_thrust"
 #: Short prefixes accepted by :meth:`LoopEvaluator.resolve`, as in ``quadfmu.params``.
 ROLES: Mapping[str, str] = {
     "controller": CONTROLLER_FMU, "plant": PLANT_FMU, "scenario": SCENARIO_FMU,
+    "sensor": SENSOR_FMU,
 }
 
 _FIXED_ZIP_TIME = (1980, 1, 1, 0, 0, 0)
@@ -132,8 +152,11 @@ def _ports(fmu_dir: Path, models: Sequence[str]) -> dict[str, list[Any]]:
     return out
 
 
-def links(variables: Mapping[str, Sequence[Any]]) -> list[tuple[str, str, str, str]]:
-    """(from model, output, to model, input) for every input, fed by the same-named output.
+def links(variables: Mapping[str, Sequence[Any]],
+          measuring: Sequence[str] = MEASURING) -> list[tuple[str, str, str, str]]:
+    """(from model, output, to model, input) for every input, fed by the same-named output; an
+    input ``<name>`` of a model in ``measuring`` by ``measured.<name>`` where another model
+    outputs that.
 
     ValueError when an input has no feeder or more than one (the names are the FMUs' contract).
     """
@@ -147,12 +170,16 @@ def links(variables: Mapping[str, Sequence[Any]]) -> list[tuple[str, str, str, s
         for v in mvs:
             if v.causality != "input":
                 continue
-            sources = [m for m in outputs[(v.name, v.type)] if m != model]
+            name = v.name
+            if model in measuring and any(m != model
+                                          for m in outputs[(MEASURED_PREFIX + name, v.type)]):
+                name = MEASURED_PREFIX + name
+            sources = [m for m in outputs[(name, v.type)] if m != model]
             if len(sources) != 1:
                 what = "no output" if not sources else f"outputs of {', '.join(sources)}"
                 problems.append(f"{model}.{v.name} ({v.type}) is fed by {what}")
                 continue
-            result.append((sources[0], v.name, model, v.name))
+            result.append((sources[0], name, model, v.name))
     if problems:
         raise ValueError("cannot wire the loop by names: " + "; ".join(problems))
     return result
@@ -298,7 +325,7 @@ class LoopEvaluator:
         self.communication_step = communication_step
         self.model_description = fmpy.read_model_description(str(self.path))
         self.variables: Mapping[str, Variable] = variable_table(self.model_description)
-        self._ids = {fmu_id(m): m for m in (CONTROLLER_FMU, PLANT_FMU, SCENARIO_FMU)}
+        self._ids = {fmu_id(m): m for m in ROLES.values()}
         #: The container outputs not named ``<id>.<name>``: the scenario's metrics.
         self.metric_names: tuple[str, ...] = tuple(
             v.name for v in self.model_description.modelVariables
@@ -353,9 +380,9 @@ class LoopEvaluator:
     def resolve(self, name: str) -> Variable:
         """The container parameter for ``name``.
 
-        ``name`` is the variable as the controller, plant or scenario FMU declares it (``x.k1``,
-        ``m``, ``scenario``); ``controller.``/``plant.``/``scenario.`` picks the FMU when several
-        declare it; the container's own name (``quadrotorcontroller.x.k1``) is accepted too.
+        ``name`` is the variable as the controller, plant, scenario or sensor FMU declares it
+        (``x.k1``, ``m``, ``scenario``, ``sigma.x``); ``controller.``/``plant.``/``scenario.``/
+        ``sensor.`` picks the FMU when several declare it; the container's own name (``quadrotorcontroller.x.k1``) is accepted too.
         ParameterError naming ``name`` otherwise.
         """
         var = self.variables.get(name)
@@ -377,7 +404,8 @@ class LoopEvaluator:
             options = " or ".join(f"{role}.{name}" for role, _ in found)
             raise ParameterError(f"parameter {name!r} exists on several FMUs; write {options}")
         raise ParameterError(f"unknown parameter {name!r}: no parameter of {CONTROLLER_FMU}, "
-                             f"{PLANT_FMU} or {SCENARIO_FMU} has that name; {self._hint(name)}")
+                             f"{PLANT_FMU}, {SCENARIO_FMU} or {SENSOR_FMU} has that name; "
+                             f"{self._hint(name)}")
 
     def _hint(self, name: str) -> str:
         """'did you mean ...' from the parameters' own names, or what the name is if not a parameter."""
@@ -411,8 +439,13 @@ class LoopEvaluator:
         return FmuError(LOOP_FMU, function, exc.status, _fmu_message(self._log.messages), time)
 
     def evaluate(self, params: Mapping[str, Any] | None = None, scenario: str | int = "paper",
-                 stop: float | None = None) -> dict[str, float]:
+                 stop: float | None = None,
+                 pose_noise: tuple[float, float, int] | None = None) -> dict[str, float]:
         """Run ``scenario`` (name or QuadrotorScenario code) over ``[0, stop)`` with ``params``.
+
+        ``pose_noise = (σ_pos, σ_att, seed)``: the sensor's ``sigma.*`` and ``seed``, as
+        :class:`quadfmu.simulation.RunConfig`'s option sets them
+        (:func:`quadfmu.simulation.pose_noise_parameters`), before ``params``.
 
         ``params``: {variable as its FMU declares it (see :meth:`resolve`): value}, all set
         before initialisation (so e.g. ``x.p`` and ``x.q`` may change together). ``stop``
@@ -429,6 +462,8 @@ class LoopEvaluator:
         n_steps = number_of_steps(stop, INNER_STEP)
         settings = [(self.resolve("scenario.scenario"), code),
                     (self.resolve("scenario.rms_start"), rms_start(stop))]
+        settings += [(self.resolve(f"sensor.{k}"), v)
+                     for k, v in pose_noise_parameters(_pose_noise(pose_noise)).items()]
         settings += [(self.resolve(k), v) for k, v in (params or {}).items()]
         typed = [(var, coerce_value(var, value)) for var, value in settings]
         slave = self._instance()
@@ -542,6 +577,15 @@ class LoopEvaluator:
             k += m
 
 
+def _pose_noise(spec: Any) -> tuple[float, float, int] | None:
+    """``spec`` checked as RunConfig checks its ``pose_noise`` (ParameterError naming it)."""
+    if spec is None:
+        return None
+    from .simulation import RunConfig
+
+    return RunConfig(fmu_dir=Path("."), pose_noise=spec).pose_noise
+
+
 def _scenario(scenario: str | int) -> tuple[str, int]:
     """(quadfmu scenario name, QuadrotorScenario code)."""
     if isinstance(scenario, str):
@@ -571,7 +615,7 @@ def _set(slave: FMU2Slave, var: Variable, value: Any) -> None:
 def main(argv: Sequence[str] | None = None) -> int:
     """``python -m quadfmu.container [--fmu-dir DIR] [--out FMU]``: build QuadrotorLoop.fmu."""
     parser = argparse.ArgumentParser(prog="python -m quadfmu.container", description=main.__doc__)
-    parser.add_argument("--fmu-dir", type=Path, default=None, help="folder of the three FMUs (target/fmu)")
+    parser.add_argument("--fmu-dir", type=Path, default=None, help="folder of the four FMUs (target/fmu)")
     parser.add_argument("--out", type=Path, default=None, help="container to write (<fmu-dir>/QuadrotorLoop.fmu)")
     parser.add_argument("--verbose", action="store_true", help="show fmucontainer's log")
     args = parser.parse_args(argv)

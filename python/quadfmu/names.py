@@ -1,4 +1,4 @@
-"""The FMU interface names (the three FMUs' contract) and the order this package uses them in."""
+"""The FMU interface names (the four FMUs' contract) and the order this package uses them in."""
 
 from __future__ import annotations
 
@@ -8,10 +8,21 @@ from typing import Mapping
 #: The six controller channels, in SPEC order.
 CHANNELS: tuple[str, ...] = ("x", "y", "z", "phi", "theta", "psi")
 
-#: Plant outputs = measured pose and rates (also the controller's measurement inputs).
+#: Plant outputs = the true pose and rates (the sensor's inputs; the controller's measurement
+#: inputs have the same names and are fed by the sensor's ``measured.<name>``).
 POSE: tuple[str, ...] = ("x", "y", "z", "phi", "theta", "psi")
 RATES: tuple[str, ...] = ("vx", "vy", "vz", "phi_dot", "theta_dot", "psi_dot")
 PLANT_OUTPUTS: tuple[str, ...] = POSE + RATES
+
+#: QuadrotorSensor: its inputs (the plant's pose and rates, true) and its outputs, the measured
+#: pose and rates in the same order; each ``measured.<name>`` feeds the controller's ``<name>``.
+MEASURED_PREFIX = "measured."
+SENSOR_INPUTS: tuple[str, ...] = PLANT_OUTPUTS
+SENSOR_OUTPUTS: tuple[str, ...] = tuple(MEASURED_PREFIX + n for n in PLANT_OUTPUTS)
+#: The sensor's noise parameters per axis (``sigma.<name>``, ``bias.<name>``) and its seed.
+SENSOR_SIGMAS: tuple[str, ...] = tuple(f"sigma.{n}" for n in PLANT_OUTPUTS)
+SENSOR_BIASES: tuple[str, ...] = tuple(f"bias.{n}" for n in PLANT_OUTPUTS)
+SENSOR_SEED = "seed"
 
 #: Reference inputs of the controller.
 REFERENCE: tuple[str, ...] = ("x_ref", "y_ref", "z_ref", "psi_ref")
@@ -90,5 +101,7 @@ CONTROLLER_FMU = "QuadrotorController"
 PLANT_FMU = "QuadrotorPlant"
 #: The scenarios' reference and disturbance source with online metrics.
 SCENARIO_FMU = "QuadrotorScenario"
-#: The closed loop (scenario → controller ↔ plant) as one container FMU.
+#: The measured pose: plant pose and rates + bias + seeded Gaussian noise, to the controller.
+SENSOR_FMU = "QuadrotorSensor"
+#: The closed loop (scenario → controller ↔ sensor ↔ plant) as one container FMU.
 LOOP_FMU = "QuadrotorLoop"

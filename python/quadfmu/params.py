@@ -21,7 +21,7 @@ from .names import CONTROLLER_LABELS, CONTROLLERS
 
 #: Target keys, in lookup order (the scenario FMU only when the others lack the name).
 TARGETS: tuple[str, ...] = ("controller", "plant")
-FALLBACK_TARGETS: tuple[str, ...] = ("scenario",)
+FALLBACK_TARGETS: tuple[str, ...] = ("scenario", "sensor")
 
 _TRUE = frozenset({"1", "true", "yes", "on"})
 _FALSE = frozenset({"0", "false", "no", "off"})

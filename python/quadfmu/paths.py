@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from .names import CONTROLLER_FMU, PLANT_FMU, SCENARIO_FMU
+from .names import CONTROLLER_FMU, PLANT_FMU, SCENARIO_FMU, SENSOR_FMU
 
 
 def _looks_like_root(path: Path) -> bool:
@@ -41,13 +41,18 @@ def scenario_fmu_path(fmu_dir: Path) -> Path:
     return Path(fmu_dir) / f"{SCENARIO_FMU}.fmu"
 
 
-def all_fmu_paths(fmu_dir: Path) -> tuple[Path, Path, Path]:
-    """Paths of every shipped FMU: (controller, plant, scenario)."""
-    return (*fmu_paths(fmu_dir), scenario_fmu_path(fmu_dir))
+def sensor_fmu_path(fmu_dir: Path) -> Path:
+    """Path of QuadrotorSensor.fmu in ``fmu_dir``."""
+    return Path(fmu_dir) / f"{SENSOR_FMU}.fmu"
+
+
+def all_fmu_paths(fmu_dir: Path) -> tuple[Path, Path, Path, Path]:
+    """Paths of every shipped FMU: (controller, plant, scenario, sensor)."""
+    return (*fmu_paths(fmu_dir), scenario_fmu_path(fmu_dir), sensor_fmu_path(fmu_dir))
 
 
 def fmus_present(fmu_dir: Path) -> bool:
-    """True when the loop's three FMUs (controller, plant, scenario) exist in ``fmu_dir``."""
+    """True when the loop's four FMUs (controller, plant, scenario, sensor) exist in ``fmu_dir``."""
     return all(p.is_file() for p in all_fmu_paths(fmu_dir))
 
 

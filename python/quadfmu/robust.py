@@ -46,12 +46,13 @@ def draw(seed: int, index: int, nominal: Mapping[str, float]) -> dict[str, Any]:
 
 @dataclass(frozen=True)
 class PairSpec:
-    """What a worker needs for the fmpy loop: the three FMUs' bytes (controller, plant,
-    scenario) and the run settings."""
+    """What a worker needs for the fmpy loop: the four FMUs' bytes (controller, plant,
+    scenario, sensor) and the run settings."""
 
     controller_fmu: bytes
     plant_fmu: bytes
     scenario_fmu: bytes
+    sensor_fmu: bytes
     controller: int
     scenario: str
     base: Mapping[str, Any]
@@ -72,12 +73,12 @@ class PairSpec:
     def build(self, directory: Path) -> Callable[[Mapping[str, Any]], dict[str, Any]]:
         """The evaluator, with the FMUs written into ``directory``, extracted and instantiated
         once; each evaluation resets them (fmi2Reset) and runs. ``evaluate.close()`` frees them."""
-        from .names import CONTROLLER_FMU, PLANT_FMU, SCENARIO_FMU
+        from .names import CONTROLLER_FMU, PLANT_FMU, SCENARIO_FMU, SENSOR_FMU
         from .simulation import LoopFmus
 
         directory = Path(directory)
         for model, data in ((CONTROLLER_FMU, self.controller_fmu), (PLANT_FMU, self.plant_fmu),
-                            (SCENARIO_FMU, self.scenario_fmu)):
+                            (SCENARIO_FMU, self.scenario_fmu), (SENSOR_FMU, self.sensor_fmu)):
             (directory / f"{model}.fmu").write_bytes(data)
         fmus = LoopFmus(directory).__enter__()
         spec = self

@@ -1,20 +1,26 @@
-"""The fmpy closed loop: controller FMU + plant FMU, with the scenario FMU as the source of the
-reference and the disturbance, sampled at t_k = k*h.
+"""The fmpy closed loop: plant FMU → sensor FMU → controller FMU → plant FMU, with the scenario FMU
+as the source of the reference and the disturbance, sampled at t_k = k*h.
 
 Order at each communication point t_k (t_k computed as ``k*h``, never accumulated):
 
 1. ``plant.getReal(pose + rates)``
-2. ``scenario.getReal(x_ref y_ref z_ref psi_ref d_x ... d_psi)``: QuadrotorScenario's outputs at
+2. ``sensor.setReal(pose + rates)``, ``sensor.getReal(measured.<pose + rates>)``:
+   QuadrotorSensor's measurement of t_k (``pose_noise`` sets its ``sigma.*`` and ``seed``: the
+   noise is drawn inside the FMU, as in the container and the SSP). With its defaults (sigmas
+   and biases 0) the sensor gives the plant's values bit for bit, so a run with no pose noise
+   and no ``sensor.*`` start value or change leaves it out (the plant's pose and rates go to
+   the controller as they are; three FMI calls per step fewer)
+3. ``scenario.getReal(x_ref y_ref z_ref psi_ref d_x ... d_psi)``: QuadrotorScenario's outputs at
    t_k (a custom :class:`~quadfmu.scenarios.Scenario` profile replaces the one it gives)
-3. ``controller.setReal(reference + pose + rates)`` (rates 0 in ``zero_velocity`` mode; with
-   ``pose_noise`` the pose the controller sees has Gaussian noise added, the plant's, the
-   scenario's and the metrics' pose none)
-4. ``controller.getReal(thrust tau_x tau_y tau_z + logged extras)``
-5. ``plant.setReal(thrust tau_x tau_y tau_z omega_1..4 + d(t_k))`` (the plant uses the rotor
+4. ``controller.setReal(reference + measured pose + measured rates)`` (rates 0 in
+   ``zero_velocity`` mode); the plant's, the scenario's and the metrics' pose is the true one
+5. ``controller.getReal(thrust tau_x tau_y tau_z + logged extras)``
+6. ``plant.setReal(thrust tau_x tau_y tau_z omega_1..4 + d(t_k))`` (the plant uses the rotor
    speeds only in its rotor-speed input mode, ``plant.input_mode``)
-6. ``scenario.setReal(pose + thrust tau_x tau_y tau_z)`` (its online metrics sample them)
-7. log the row for t_k
-8. ``plant.doStep(t_k, h)``, ``controller.doStep(t_k, h)``, ``scenario.doStep(t_k, t_{k+1} - t_k)``
+7. ``scenario.setReal(pose + thrust tau_x tau_y tau_z)`` (its online metrics sample them)
+8. log the row for t_k
+9. ``plant.doStep(t_k, h)``, ``controller.doStep(t_k, h)``, ``sensor.doStep(t_k, h)`` (draws the
+   next sample's noise), ``scenario.doStep(t_k, t_{k+1} - t_k)``
    (the difference of two grid points is exact, so the scenario lands on t_{k+1} = (k+1)*h
    exactly and its next outputs are the profiles at that grid point, bit for bit what
    ``quadsim`` evaluates; t_k + h is one ulp off for a third of the grid points)
@@ -25,7 +31,8 @@ fmi2GetReal/fmi2SetReal call on preallocated ctypes buffers shared with numpy vi
 
 :class:`LoopFmus` holds the three FMU instances; a sweep keeps one per worker and passes it to
 every run (:func:`simulate`), which then costs an ``fmi2Reset`` per FMU instead of an extraction
-and an instantiation.
+and an instantiation. ``LoopFmus(sensor=False)`` leaves the sensor out (the plant's outputs go to
+the controller as they are, the loop before QuadrotorSensor existed; no ``pose_noise`` then).
 """
 
 from __future__ import annotations
@@ -66,10 +73,15 @@ from .names import (
     SCENARIO_FMU,
     SCENARIO_INPUTS,
     SCENARIO_OUTPUTS,
+    SENSOR_FMU,
+    SENSOR_INPUTS,
+    SENSOR_OUTPUTS,
+    SENSOR_SEED,
+    SENSOR_SIGMAS,
     TRUE_LUMPED,
 )
 from .params import Assignment, controller_code, resolve, start_value_dict
-from .paths import default_fmu_dir, fmu_paths, scenario_fmu_path
+from .paths import default_fmu_dir, fmu_paths, scenario_fmu_path, sensor_fmu_path
 from .results import RunResult
 from .scenarios import Scenario, get_scenario
 
@@ -128,7 +140,9 @@ class RunConfig:
     changes: tuple[ParamChange, ...] = ()
     zero_velocity: bool = False
     #: (σ on x, y, z [m], σ on φ, θ, ψ [rad], seed): Gaussian noise on the measured pose (the
-    #: tuning report uses (1e-3, 1e-3, seed)); None: noise-free.
+    #: tuning report uses (1e-3, 1e-3, seed)): the sensor FMU's parameters ``sigma.x`` …
+    #: ``sigma.psi`` and ``seed`` (:func:`pose_noise_parameters`), set before the start
+    #: values; None: noise-free (the sensor's defaults, a pass-through).
     pose_noise: tuple[float, float, int] | None = None
     logging_on: bool = False
     progress: bool = False
@@ -161,7 +175,21 @@ class RunConfig:
                                      f"{self.pose_noise!r}") from None
             if not (sp >= 0 and sa >= 0 and math.isfinite(sp + sa)):
                 raise ParameterError(f"pose noise sigmas must be finite and >= 0, got {(sp, sa)}")
+            if not -2**31 <= seed < 2**31:
+                raise ParameterError(f"the pose noise seed is an FMI Integer (32 bits), got {seed}")
             set_(self, "pose_noise", (sp, sa, seed))
+
+
+def pose_noise_parameters(pose_noise: tuple[float, float, int] | None) -> dict[str, Any]:
+    """The QuadrotorSensor parameters of ``pose_noise = (σ_pos, σ_att, seed)``:
+    ``sigma.x sigma.y sigma.z`` = σ_pos, ``sigma.phi sigma.theta sigma.psi`` = σ_att and
+    ``seed`` (the rates and the biases keep their defaults, 0); ``{}`` for None. The one
+    translation of the option, used by the fmpy loop and by the container's evaluator."""
+    if pose_noise is None:
+        return {}
+    sigma_pos, sigma_att, seed = pose_noise
+    sigmas = [float(sigma_pos)] * 3 + [float(sigma_att)] * 3
+    return {**dict(zip(SENSOR_SIGMAS[:6], sigmas)), SENSOR_SEED: int(seed)}
 
 
 def _check_time(what: str, value: Any) -> None:
@@ -178,6 +206,7 @@ class SimState:
     controller: Any
     plant: Any
     scenario: Any = None
+    sensor: Any = None
 
 
 def number_of_steps(stop: float, step: float) -> int:
@@ -212,15 +241,6 @@ class _Channel:
         self.values = np.ctypeslib.as_array(self.buffer)
 
 
-def _pose_noise(spec: tuple[float, float, int] | None, n: int) -> np.ndarray | None:
-    """(n, 6) Gaussian pose noise from numpy's PCG64 with the given seed, or None."""
-    if spec is None:
-        return None
-    sigma_pos, sigma_att, seed = spec
-    scale = np.array([sigma_pos] * 3 + [sigma_att] * 3)
-    return np.random.default_rng(int(seed)).standard_normal((n, 6)) * scale
-
-
 def versions() -> dict[str, str]:
     """Versions of Python and the packages used."""
     out = {"python": platform.python_version()}
@@ -233,7 +253,8 @@ def versions() -> dict[str, str]:
 
 
 class LoopFmus:
-    """The loop's FMU instances: controller, plant and (``scenario=True``) the scenario FMU.
+    """The loop's FMU instances: controller, plant, (``scenario=True``) the scenario FMU and
+    (``sensor=True``) the sensor FMU.
 
     Inside ``with``, each is extracted and instantiated once; :func:`simulate` /
     :class:`CoSimulation` reset them (``fmi2Reset``) before every run after the first, so a
@@ -241,7 +262,7 @@ class LoopFmus:
     """
 
     def __init__(self, fmu_dir: Path | None = None, logging_on: bool = False,
-                 scenario: bool = True) -> None:
+                 scenario: bool = True, sensor: bool = True) -> None:
         fmu_dir = Path(fmu_dir) if fmu_dir is not None else default_fmu_dir()
         controller_path, plant_path = fmu_paths(fmu_dir)
         self.fmu_dir = fmu_dir
@@ -251,12 +272,15 @@ class LoopFmus:
         self.plant = FmuInstance(plant_path, "plant", logging_on, expected=PLANT_FMU)
         self.scenario = (FmuInstance(scenario_fmu_path(fmu_dir), "scenario", logging_on,
                                      expected=SCENARIO_FMU) if scenario else None)
+        self.sensor = (FmuInstance(sensor_fmu_path(fmu_dir), "sensor", logging_on,
+                                   expected=SENSOR_FMU) if sensor else None)
         self.runs = 0
         self._stack: ExitStack | None = None
 
     @property
     def instances(self) -> tuple[FmuInstance, ...]:
-        return tuple(f for f in (self.controller, self.plant, self.scenario) if f is not None)
+        return tuple(f for f in (self.controller, self.plant, self.scenario, self.sensor)
+                     if f is not None)
 
     def __enter__(self) -> "LoopFmus":
         with ExitStack() as stack:
@@ -302,14 +326,25 @@ class CoSimulation:
         elif uses_fmu and fmus.scenario is None:
             raise ParameterError("the scenario needs QuadrotorScenario.fmu, and these LoopFmus "
                                  "were made without it (scenario=False)")
+        if config.pose_noise is not None and fmus.sensor is None:
+            raise ParameterError("pose_noise needs QuadrotorSensor.fmu, and these LoopFmus were "
+                                 "made without it (sensor=False)")
         self.fmus = fmus
         self.controller, self.plant = fmus.controller, fmus.plant
         self.scenario_fmu = fmus.scenario if uses_fmu else None
+        self.sensor_fmu = fmus.sensor
         self.tables: dict[str, Mapping[str, Variable]] = {
             "controller": self.controller.variables, "plant": self.plant.variables}
         if self.scenario_fmu is not None:
             self.tables["scenario"] = self.scenario_fmu.variables
+        if self.sensor_fmu is not None:
+            self.tables["sensor"] = self.sensor_fmu.variables
         self.assignments = self._initial_assignments()
+        # The sensor with its defaults is the identity, bit for bit (tests/sensor_model.rs,
+        # tests/python/test_sensor.py): a run that neither has pose noise nor sets a sensor
+        # variable leaves it out, saving its three FMI calls per step (a quarter of the loop).
+        if not self._uses_sensor():
+            self.sensor_fmu = None
         self.plant_extra = _extra_outputs(self.plant.variables, PLANT_OUTPUTS)
         self.controller_extra = _extra_outputs(self.controller.variables, CONTROLLER_OUTPUTS)
         self._plant_out = _Channel(self.plant, PLANT_OUTPUTS + self.plant_extra)
@@ -320,6 +355,9 @@ class CoSimulation:
             self._scen_out = _Channel(self.scenario_fmu, SCENARIO_OUTPUTS)
             self._scen_in = _Channel(self.scenario_fmu, SCENARIO_INPUTS)
             self._online = _Channel(self.scenario_fmu, ONLINE_METRICS)
+        if self.sensor_fmu is not None:
+            self._sens_in = _Channel(self.sensor_fmu, SENSOR_INPUTS)
+            self._sens_out = _Channel(self.sensor_fmu, SENSOR_OUTPUTS)
         self.stop = float("nan")  # set in __enter__ (the scenario FMU's stop_time by default)
         self.n_steps = 0
         self.k = 0
@@ -332,9 +370,12 @@ class CoSimulation:
 
     # ------------------------------------------------------------------ set-up
     def _initial_assignments(self) -> tuple[Assignment, ...]:
-        """The controller selector followed by the user's assignments, all resolved."""
+        """The controller selector, the pose noise's sensor parameters, then the user's
+        assignments (which may override them), all resolved."""
         selector = resolve("controller.controller", self.config.controller, self.tables)
         out = [selector]
+        out += [resolve(f"sensor.{name}", value, self.tables)
+                for name, value in pose_noise_parameters(self.config.pose_noise).items()]
         for name, value in self.config.start_values.items():
             a = resolve(name, value, self.tables)
             if a.target == "scenario" and a.variable.name in _LOOP_OWNED:
@@ -346,6 +387,15 @@ class CoSimulation:
             out.append(a)
         return tuple(out)
 
+    def _uses_sensor(self) -> bool:
+        """Whether the run needs the sensor FMU: pose noise, or a sensor start value or change."""
+        if self.sensor_fmu is None:
+            return False
+        if self.config.pose_noise is not None or any(a.target == "sensor" for a in self.assignments):
+            return True
+        return any(resolve(c.name, c.value, self.tables).target == "sensor"
+                   for c in self.config.changes)
+
     def _resolve_changes(self) -> tuple[tuple[int, ParamChange, Assignment], ...]:
         """(step index, change, resolved assignment), sorted by time."""
         out = [(step_index(c.t, self.h), c, resolve(c.name, c.value, self.tables))
@@ -355,7 +405,7 @@ class CoSimulation:
     def _fmu(self, target: str) -> FmuInstance:
         """The FMU instance for a target key."""
         return {"controller": self.controller, "plant": self.plant,
-                "scenario": self.scenario_fmu}[target]
+                "scenario": self.scenario_fmu, "sensor": self.sensor_fmu}[target]
 
     def _horizon(self) -> tuple[float, int]:
         """(stop time, number of steps): ``stop``, else the scenario's own, else its arrays'
@@ -386,12 +436,15 @@ class CoSimulation:
             self.stop, self.n_steps = self._horizon()
             if s is not None:
                 s.set_value(s.variables["rms_start"], rms_start(self.stop))
-            for fmu in (self.controller, self.plant):
-                fmu.setup(0.0, self.stop)
+            others = (self.controller, self.plant, self.sensor_fmu)
+            for fmu in others:
+                if fmu is not None:
+                    fmu.setup(0.0, self.stop)
             for a in self.assignments:
                 self._fmu(a.target).set_value(a.variable, a.value)
-            self.controller.initialize()
-            self.plant.initialize()
+            for fmu in others:
+                if fmu is not None:
+                    fmu.initialize()
             if s is not None:
                 s.initialize()
             self._allocate()
@@ -403,14 +456,13 @@ class CoSimulation:
         return self
 
     def _allocate(self) -> None:
-        """The time grid, the custom profiles on it, the noise and the logs."""
+        """The time grid, the custom profiles on it and the logs."""
         n = self.n_steps
         self.times = np.arange(n) * self.h
         self.reference = (None if self.scenario.reference_from_fmu
                           else self.scenario.sample("reference", self.times))
         self.disturbance = (None if self.scenario.disturbance_from_fmu
                             else self.scenario.sample("disturbance", self.times))
-        self.noise = _pose_noise(self.config.pose_noise, n)
         self.plant_log = np.full((n, self._plant_out.n), np.nan)
         self.controller_log = np.full((n, self._ctrl_out.n), np.nan)
         self.reference_log = np.full((n, len(REFERENCE)), np.nan)
@@ -509,48 +561,63 @@ class CoSimulation:
             fmu_ref = s_vals[:4] if ref is None else None
             fmu_dist = s_vals[4:] if dist is None else None
         n_pose, n_pose_rates = 6, len(PLANT_OUTPUTS)
+        sens = self.sensor_fmu is not None
+        if sens:
+            m_in, m_out = self._sens_in, self._sens_out
+            m_in_vals, m_vals = m_in.values, m_out.values
+            ms = self.sensor_fmu.slave
+            mc, m_get, m_set, m_step = ms.component, ms.fmi2GetReal, ms.fmi2SetReal, ms.fmi2DoStep
+            measured = m_vals
+        else:
+            measured = p_vals[:n_pose_rates]
         zero_velocity = self.config.zero_velocity
-        noise = self.noise
         stage, k = 0, k_start
         try:
             for k in range(k_start, k_end):
                 t = k * h
                 stage = 0
                 p_get(pc, p_out.vrs, p_out.n, p_out.buffer)
-                if scen:
+                if sens:
+                    m_in_vals[:] = p_vals[:n_pose_rates]
                     stage = 1
+                    m_set(mc, m_in.vrs, m_in.n, m_in.buffer)
+                    stage = 2
+                    m_get(mc, m_out.vrs, m_out.n, m_out.buffer)
+                if scen:
+                    stage = 3
                     s_get(sc, s_out.vrs, s_out.n, s_out.buffer)
                 r_k = fmu_ref if ref is None else ref[k]
                 d_k = fmu_dist if dist is None else dist[k]
                 c_in_vals[:4] = r_k
-                c_in_vals[4:] = p_vals[:n_pose_rates]
+                c_in_vals[4:] = measured
                 if zero_velocity:
                     c_in_vals[_RATES_AT:] = 0.0
-                if noise is not None:
-                    c_in_vals[4:_RATES_AT] += noise[k]
-                stage = 2
+                stage = 4
                 c_set(cc, c_in.vrs, c_in.n, c_in.buffer)
-                stage = 3
+                stage = 5
                 c_get(cc, c_out.vrs, c_out.n, c_out.buffer)
                 p_in_vals[:8] = c_vals[:8]  # thrust, torques, rotor speeds
                 p_in_vals[8:] = d_k
-                stage = 4
+                stage = 6
                 p_set(pc, p_in.vrs, p_in.n, p_in.buffer)
                 if scen:
                     s_in_vals[:n_pose] = p_vals[:n_pose]
                     s_in_vals[n_pose:] = c_vals[:4]
-                    stage = 5
+                    stage = 7
                     s_set(sc, s_in.vrs, s_in.n, s_in.buffer)
                 plant_log[k] = p_vals
                 ctrl_log[k] = c_vals
                 ref_log[k] = r_k
                 dist_log[k] = d_k
-                stage = 6
+                stage = 8
                 p_step(pc, t, h, 0)
-                stage = 7
+                stage = 9
                 c_step(cc, t, h, 0)
+                if sens:
+                    stage = 10
+                    m_step(mc, t, h, 0)
                 if scen:
-                    stage = 8
+                    stage = 11
                     s_step(sc, t, (k + 1) * h - t, 0)
         except FMICallException as exc:
             self.k = k
@@ -560,6 +627,8 @@ class CoSimulation:
         """FmuError for a failure at a loop stage (which FMU, which call)."""
         what = (
             (self.plant, "fmi2GetReal(pose, rates)"),
+            (self.sensor_fmu, "fmi2SetReal(pose, rates)"),
+            (self.sensor_fmu, "fmi2GetReal(measured pose, rates)"),
             (self.scenario_fmu, "fmi2GetReal(reference, disturbances)"),
             (self.controller, "fmi2SetReal(reference, pose, rates)"),
             (self.controller, "fmi2GetReal(outputs)"),
@@ -567,6 +636,7 @@ class CoSimulation:
             (self.scenario_fmu, "fmi2SetReal(pose, thrust, torques)"),
             (self.plant, "fmi2DoStep"),
             (self.controller, "fmi2DoStep"),
+            (self.sensor_fmu, "fmi2DoStep"),
             (self.scenario_fmu, "fmi2DoStep"),
         )[stage]
         return what[0].error(what[1], exc, t)
@@ -574,9 +644,10 @@ class CoSimulation:
     # ------------------------------------------------------------------ states
     def get_state(self) -> SimState:
         """fmi2GetFMUstate of every FMU at the current step."""
-        s = self.scenario_fmu
+        s, m = self.scenario_fmu, self.sensor_fmu
         return SimState(self.k, self.controller.get_state(), self.plant.get_state(),
-                        s.get_state() if s is not None else None)
+                        s.get_state() if s is not None else None,
+                        m.get_state() if m is not None else None)
 
     def set_state(self, state: SimState) -> None:
         """fmi2SetFMUstate of every FMU; the log continues from the saved step."""
@@ -584,6 +655,8 @@ class CoSimulation:
         self.plant.set_state(state.plant)
         if self.scenario_fmu is not None:
             self.scenario_fmu.set_state(state.scenario)
+        if self.sensor_fmu is not None:
+            self.sensor_fmu.set_state(state.sensor)
         self.k = state.k
         # Changes after the restored step will be applied (and recorded) again.
         self._parameter_segments = [seg for i, seg in enumerate(self._parameter_segments)
@@ -595,6 +668,8 @@ class CoSimulation:
         self.plant.free_state(state.plant)
         if self.scenario_fmu is not None:
             self.scenario_fmu.free_state(state.scenario)
+        if self.sensor_fmu is not None:
+            self.sensor_fmu.free_state(state.sensor)
 
     def plant_outputs(self) -> np.ndarray:
         """Current plant outputs (pose + rates + extras), read now."""
@@ -665,6 +740,8 @@ class CoSimulation:
         fmus = {"controller": self.controller.info(), "plant": self.plant.info()}
         if self.scenario_fmu is not None:
             fmus["scenario"] = self.scenario_fmu.info()
+        if self.sensor_fmu is not None:
+            fmus["sensor"] = self.sensor_fmu.info()
         return RunResult(
             columns=columns, data=data, step=self.h, stop=self.stop, settings=self.settings(),
             plant_parameters=dict(self.plant_parameters),

@@ -1,21 +1,24 @@
-"""``QuadrotorLoop.ssp``: scenario → controller ↔ plant as an SSP 1.0 system, and fmpy's run of it.
+"""``QuadrotorLoop.ssp``: scenario → controller ↔ sensor ↔ plant as an SSP 1.0 system, and fmpy's
+run of it.
 
 :func:`build_ssp` (``python -m quadfmu.ssp``, called by ``./build-fmu``) writes
 ``target/fmu/QuadrotorLoop.ssp``, a zip archive (SSP 1.0, "System Structure and
 Parameterization") of
 
-* ``SystemStructure.ssd``: one system ``QuadrotorLoop`` with three FMU components, ``scenario``
-  (QuadrotorScenario), ``controller`` (QuadrotorController) and ``plant`` (QuadrotorPlant); on
+* ``SystemStructure.ssd``: one system ``QuadrotorLoop`` with four FMU components, ``scenario``
+  (QuadrotorScenario), ``sensor`` (QuadrotorSensor), ``controller`` (QuadrotorController) and
+  ``plant`` (QuadrotorPlant); on
   each, one connector per connected variable (Real, Integer or Boolean: any other type is an
   error) and, on the scenario, its metric outputs; the connections; the units the connectors
   use; the default experiment (0–40 s);
-* ``resources/<model>.fmu``: the three FMUs, byte for byte as ``./build-fmu`` packaged them;
+* ``resources/<model>.fmu``: the four FMUs, byte for byte as ``./build-fmu`` packaged them;
 * ``resources/QuadrotorLoop.ssv``: the parameter values, bound at the system level (names
   ``<component>.<variable>``, SSP 1.0's hierarchical names), referenced from the .ssd:
   :data:`SSV_PARAMETERS` at the FMUs' start values.
 
 The connections are :func:`quadfmu.container.links` — the same list the container FMU is built
-from: every input is fed by the one output of another FMU with the same name and type.
+from: every input is fed by the one output of another FMU with the same name and type, the
+controller's pose and rates by the sensor's ``measured.<name>``.
 The archive is deterministic: fixed entry order and time stamps, no generation date.
 
 fmpy's SSP master (``fmpy.ssp.simulation.simulate_ssp``, fmpy 0.3.32, read from its source)
@@ -29,13 +32,14 @@ fmpy's SSP master (``fmpy.ssp.simulation.simulate_ssp``, fmpy 0.3.32, read from 
     in document order set its input connectors' values, ``fmi2DoStep(t_k, h)``, read its output
     connectors; only after all components have stepped are the connections applied. That is a
     Jacobi master: every FMU sees the others' outputs of the previous step. For this loop
-      - the controller gets the plant's pose y_k and the scenario's r(t_k) (both read after
-        their step to t_k): as in the two-FMU loop;
+      - the sensor gets the plant's pose y_k; the controller gets the sensor's measurement of
+        y_{k-1} (read after the sensor's previous step) and the scenario's r(t_k): **one step of
+        delay** on the measured pose, which the fmpy loop and the container do not have;
       - the plant gets the command u_{k-1} read after the controller's previous step (the
         controller holds the command of its step, zero-order hold): **one step of delay** on the
         command, where the two-FMU loop (plant → controller → plant) applies u_k; and on the
         first step the plant gets thrust 0 and the controller a zero reference (the connectors'
-        0.0, not the FMUs' initial outputs);
+        0.0, not the FMUs' initial outputs; a zero pose on its first two steps);
       - the plant gets d(t_k) and the scenario samples y_k against r(t_k) with the command the
         plant applies, u_{k-1}: its ISE is the delayed loop's ISE.
     Result row k (``time`` = t_k) holds the connector values read *after* the step, at t_{k+1}.
@@ -54,7 +58,7 @@ from typing import Any, Mapping, Sequence
 import fmpy
 
 from .container import METRICS, ROLES, SCENARIO_FMU, links
-from .names import CONTROLLER_FMU, PLANT_FMU
+from .names import CONTROLLER_FMU, PLANT_FMU, SENSOR_FMU, SENSOR_SEED, SENSOR_SIGMAS
 from .paths import default_fmu_dir
 
 LOOP = "QuadrotorLoop"
@@ -70,14 +74,16 @@ NS = {
 #: Components in document order (= fmpy's stepping order; irrelevant to a Jacobi master): the
 #: name of each (the short roles of quadfmu.container) and the FMU it instantiates.
 COMPONENTS: tuple[tuple[str, str], ...] = (
-    ("scenario", SCENARIO_FMU), ("controller", CONTROLLER_FMU), ("plant", PLANT_FMU),
+    ("scenario", SCENARIO_FMU), ("sensor", SENSOR_FMU), ("controller", CONTROLLER_FMU),
+    ("plant", PLANT_FMU),
 )
 
 #: The parameters the .ssv binds, at the FMUs' start values: what selects the experiment (the
-#: scenario, its disturbance, the law) and what must agree between the FMUs (the controller's
-#: nominal mass, gravity and actuator model with the plant's vehicle and input mode).
+#: scenario, its disturbance, the pose noise, the law) and what must agree between the FMUs (the
+#: controller's nominal mass, gravity and actuator model with the plant's vehicle and input mode).
 SSV_PARAMETERS: Mapping[str, tuple[str, ...]] = {
     "scenario": ("scenario", "disturbance", "disturbance_gain"),
+    "sensor": SENSOR_SIGMAS[:6] + (SENSOR_SEED,),
     "controller": ("controller", "mass", "g", "allocation"),
     "plant": ("m", "g", "input_mode"),
 }
@@ -165,7 +171,8 @@ def system_structure(fmu_dir: Path) -> tuple[bytes, bytes]:
 
     root = ET.Element(_q("ssd:SystemStructureDescription"),
                       {"version": "1.0", "name": LOOP, "generationTool": "quadfmu.ssp",
-                       "description": "QuadrotorScenario -> QuadrotorController <-> QuadrotorPlant"})
+                       "description": "QuadrotorScenario -> QuadrotorController <-> "
+                                      "QuadrotorSensor <-> QuadrotorPlant"})
     system = _sub(root, "ssd:System", name=LOOP,
                   description="the paper scenario closed loop; connections as QuadrotorLoop.fmu")
     bindings = _sub(system, "ssd:ParameterBindings")
@@ -290,7 +297,7 @@ def simulate(path: Path | str | None = None, stop_time: float = STOP_TIME, step_
 def main(argv: Sequence[str] | None = None) -> int:
     """``python -m quadfmu.ssp [--fmu-dir DIR] [--out SSP]``: build QuadrotorLoop.ssp."""
     parser = argparse.ArgumentParser(prog="python -m quadfmu.ssp", description=main.__doc__)
-    parser.add_argument("--fmu-dir", type=Path, default=None, help="folder of the three FMUs (target/fmu)")
+    parser.add_argument("--fmu-dir", type=Path, default=None, help="folder of the four FMUs (target/fmu)")
     parser.add_argument("--out", type=Path, default=None, help="archive to write (<fmu-dir>/QuadrotorLoop.ssp)")
     args = parser.parse_args(argv)
     try:

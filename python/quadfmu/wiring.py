@@ -20,7 +20,7 @@ from typing import Iterable, Mapping, Sequence
 from xml.sax.saxutils import escape
 
 from .container import ORDER, SCENARIO_FMU, _ports, links
-from .names import CONTROLLER_FMU, PLANT_FMU
+from .names import CONTROLLER_FMU, MEASURED_PREFIX, PLANT_FMU, SENSOR_FMU
 from .paths import default_fmu_dir
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -30,11 +30,12 @@ TABLE_BEGIN, TABLE_END = "<!-- wiring-table -->", "<!-- /wiring-table -->"
 
 Link = tuple[str, str, str, str]
 
-#: Boxes (x, y, width, height) of the three FMUs in the diagram.
+#: Boxes (x, y, width, height) of the four FMUs in the diagram.
 _BOXES: Mapping[str, tuple[float, float, float, float]] = {
     SCENARIO_FMU: (60.0, 20.0, 820.0, 60.0),
     CONTROLLER_FMU: (40.0, 300.0, 280.0, 70.0),
     PLANT_FMU: (620.0, 300.0, 280.0, 70.0),
+    SENSOR_FMU: (330.0, 470.0, 300.0, 60.0),
 }
 #: How each (from, to) group is drawn: the arrow (x1, y1, x2, y2), where its label starts
 #: (x, y of the first line, text-anchor, +1 stacking down / -1 up) and names per label line.
@@ -45,8 +46,10 @@ _ROUTES: Mapping[tuple[str, str], tuple[tuple[float, float, float, float], tuple
     (SCENARIO_FMU, PLANT_FMU): ((840, 80, 840, 300), (848, 150, "start", 1), 2),
     (CONTROLLER_FMU, PLANT_FMU): ((320, 320, 620, 320), (470, 290, "middle", -1), 4),
     (PLANT_FMU, CONTROLLER_FMU): ((620, 350, 320, 350), (470, 392, "middle", 1), 6),
+    (PLANT_FMU, SENSOR_FMU): ((660, 370, 600, 470), (672, 405, "start", 1), 4),
+    (SENSOR_FMU, CONTROLLER_FMU): ((360, 470, 290, 370), (40, 405, "start", 1), 4),
 }
-_WIDTH, _HEIGHT = 960, 420
+_WIDTH, _HEIGHT = 960, 550
 _LINE = 15.0
 
 
@@ -64,8 +67,12 @@ def grouped(wiring: Iterable[Link]) -> dict[tuple[str, str], list[tuple[str, str
 
 
 def _label(pairs: Sequence[tuple[str, str]], per_line: int) -> list[str]:
-    names = [o if o == i else f"{o}→{i}" for o, i in pairs]
-    return [" ".join(names[k:k + per_line]) for k in range(0, len(names), per_line)]
+    """The label's lines: the signal names, ``per_line`` a line (``output→input`` where they
+    differ); a group of measurements (``measured.<name>`` → ``<name>``) says so once, first."""
+    measured = all(o == MEASURED_PREFIX + i for o, i in pairs)
+    names = [i if measured else o if o == i else f"{o}→{i}" for o, i in pairs]
+    lines = [" ".join(names[k:k + per_line]) for k in range(0, len(names), per_line)]
+    return [f"{MEASURED_PREFIX}<name> → <name>:"] + lines if measured else lines
 
 
 def wiring_svg(wiring: Iterable[Link]) -> str:
@@ -75,8 +82,9 @@ def wiring_svg(wiring: Iterable[Link]) -> str:
         f'<svg xmlns="http://www.w3.org/2000/svg" width="{_WIDTH}" height="{_HEIGHT}" '
         f'viewBox="0 0 {_WIDTH} {_HEIGHT}" role="img" aria-labelledby="wiring-title" '
         'font-family="monospace" font-size="12">',
-        '<title id="wiring-title">Closed loop: QuadrotorScenario, QuadrotorController and '
-        'QuadrotorPlant, each input fed by the same-named output</title>',
+        '<title id="wiring-title">Closed loop: QuadrotorScenario, QuadrotorSensor, '
+        'QuadrotorController and QuadrotorPlant, each input fed by the same-named output, the '
+        'controller\'s pose and rates by the sensor\'s measured.&lt;name&gt;</title>',
         '<defs><marker id="arrow" viewBox="0 0 10 10" refX="10" refY="5" markerWidth="8" '
         'markerHeight="8" orient="auto-start-reverse"><path d="M 0 0 L 10 5 L 0 10 z"/></marker></defs>',
     ]
@@ -107,7 +115,8 @@ def wiring_svg(wiring: Iterable[Link]) -> str:
 
 def wiring_table(wiring: Iterable[Link]) -> str:
     """The connections as a Markdown table, one row per (from FMU, to FMU)."""
-    rows = ["| from (output ports) | to (input ports) | signals, each output to the input of the same name |",
+    rows = ["| from (output ports) | to (input ports) | signals, each output to the input of the same "
+            "name (`output`→`input` where they differ) |",
             "|---|---|---|"]
     for (src, dst), pairs in grouped(wiring).items():
         names = " ".join(f"`{o}`" if o == i else f"`{o}`→`{i}`" for o, i in pairs)
@@ -128,7 +137,7 @@ def readme_table(text: str) -> str:
 def main(argv: Sequence[str] | None = None) -> int:
     """``python -m quadfmu.wiring [--fmu-dir DIR] [--check]``: docs/img/wiring.svg and the README table."""
     parser = argparse.ArgumentParser(prog="python -m quadfmu.wiring", description=main.__doc__)
-    parser.add_argument("--fmu-dir", type=Path, default=None, help="folder of the three FMUs (target/fmu)")
+    parser.add_argument("--fmu-dir", type=Path, default=None, help="folder of the four FMUs (target/fmu)")
     parser.add_argument("--check", action="store_true", help="exit 1 if a generated file is stale")
     args = parser.parse_args(argv)
     wiring = loop_links(args.fmu_dir)

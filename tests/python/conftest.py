@@ -1,6 +1,6 @@
 """Shared fixtures of the Python tests (quadfmu package).
 
-FMU tests need target/fmu/Quadrotor{Controller,Plant,Scenario}.fmu (``./build-fmu``); they
+FMU tests need target/fmu/Quadrotor{Controller,Plant,Scenario,Sensor}.fmu (``./build-fmu``); they
 are skipped with that reason when the files are absent. ``QUADFMU_FMU_DIR`` overrides the folder.
 """
 
@@ -28,11 +28,11 @@ def _fmu_dir() -> Path:
 
 @pytest.fixture(scope="session")
 def fmu_dir() -> Path:
-    """Folder with the loop's three FMUs (skips the test when they are not built)."""
+    """Folder with the loop's four FMUs (skips the test when they are not built)."""
     path = _fmu_dir()
     if not fmus_present(path):
         pytest.skip(f"FMUs not built: {path}/QuadrotorController.fmu, QuadrotorPlant.fmu, "
-                    "QuadrotorScenario.fmu absent (run ./build-fmu)")
+                    "QuadrotorScenario.fmu or QuadrotorSensor.fmu absent (run ./build-fmu)")
     return path
 
 

@@ -1,4 +1,4 @@
-"""A Jacobi co-simulation master written out, over the loop's three FMUs (test helper).
+"""A Jacobi co-simulation master written out, over the loop's four FMUs (test helper).
 
 At each step every FMU (in quadfmu.ssp.COMPONENTS order) gets its inputs from the outputs read
 after the previous step, steps, and then its outputs are read; time accumulates (``time += h``

@@ -20,7 +20,7 @@ from fmpy import simulate_fmu
 from fmpy.validation import validate_fmu
 
 ROOT = Path(__file__).resolve().parents[2]
-MODELS = ["QuadrotorController", "QuadrotorPlant", "QuadrotorScenario"]
+MODELS = ["QuadrotorController", "QuadrotorPlant", "QuadrotorScenario", "QuadrotorSensor"]
 NO_MINGW = "no-such-x86_64-w64-mingw32-gcc"
 
 

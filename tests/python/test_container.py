@@ -1,9 +1,9 @@
-"""QuadrotorLoop.fmu (python/quadfmu/container.py): scenario → controller ↔ plant as one
-fmucontainer FMU, stepped by fmpy.
+"""QuadrotorLoop.fmu (python/quadfmu/container.py): scenario → controller ↔ sensor ↔ plant as
+one fmucontainer FMU, stepped by fmpy.
 
-* the description is derived from the three modelDescriptions (the wiring of SPEC §8);
+* the description is derived from the four modelDescriptions (the wiring of SPEC §8);
 * fmpy's validation finds nothing; two builds are byte-identical;
-* the container follows fmucontainer's sequential schedule exactly (bit for bit against the three
+* the container follows fmucontainer's sequential schedule exactly (bit for bit against the four
   FMUs driven by that schedule: per FMU in the configured order, set inputs, fmi2DoStep, read
   outputs);
 * its ISE equals the two-FMU fmpy loop (simulation.py) within RTOL, and to rounding once that
@@ -11,7 +11,7 @@ fmucontainer FMU, stepped by fmpy.
 * a controller parameter set through the container moves the result as on the controller FMU;
 * LoopEvaluator's errors, name mapping and pickling.
 
-Needs target/fmu/Quadrotor{Controller,Plant,Scenario}.fmu (./build-fmu) and
+Needs target/fmu/Quadrotor{Controller,Plant,Scenario,Sensor}.fmu (./build-fmu) and
 fmu-manipulation-toolbox (requirements.txt). The container is built afresh in a temporary folder.
 """
 
@@ -38,7 +38,7 @@ from quadfmu.container import (
 )
 from quadfmu.errors import FmuError, ParameterError
 from quadfmu.metrics import rms_start
-from quadfmu.names import CONTROLLER_FMU, PLANT_FMU
+from quadfmu.names import CONTROLLER_FMU, PLANT_FMU, SENSOR_FMU
 
 pytest.importorskip("fmu_manipulation_toolbox")
 
@@ -78,20 +78,21 @@ def evaluator(loop_fmu):
 
 def test_wiring_comes_from_the_model_descriptions(fmu_dir):
     d = container_description(fmu_dir)
-    C, P, S = (f"{m}.fmu" for m in (CONTROLLER_FMU, PLANT_FMU, SCENARIO_FMU))
+    C, P, S, M = (f"{m}.fmu" for m in (CONTROLLER_FMU, PLANT_FMU, SCENARIO_FMU, SENSOR_FMU))
     pose = ["x", "y", "z", "phi", "theta", "psi"]
     rates = ["vx", "vy", "vz", "phi_dot", "theta_dot", "psi_dot"]
     expected = (
         [(S, n, C, n) for n in ["x_ref", "y_ref", "z_ref", "psi_ref"]]
         + [(S, f"d_{c}", P, f"d_{c}") for c in pose]
-        + [(P, n, C, n) for n in pose + rates]
+        + [(P, n, M, n) for n in pose + rates]
+        + [(M, f"measured.{n}", C, n) for n in pose + rates]
         + [(P, n, S, n) for n in pose]
         + [(C, n, P, n) for n in ["thrust", "tau_x", "tau_y", "tau_z", "omega_1", "omega_2",
                                   "omega_3", "omega_4"]]
         + [(C, n, S, n) for n in ["thrust", "tau_x", "tau_y", "tau_z"]]
     )
     assert sorted(map(tuple, d["link"])) == sorted(expected)
-    assert d["fmu"] == [C, S, P] and d["sequential"] and d["step_size"] == INNER_STEP
+    assert d["fmu"] == [M, C, S, P] and d["sequential"] and d["step_size"] == INNER_STEP
     assert d["auto_parameter"] and not d["auto_link"] and not d["auto_input"]
     exposed = {name for _, _, name in d["output"]}
     assert set(METRICS) <= exposed
@@ -139,7 +140,7 @@ class _Fmu:
 
 
 def _sequential_schedule(fmu_dir: Path, params: dict[str, dict], stop: float) -> dict[str, float]:
-    """The three FMUs driven as fmucontainer's sequential mode does (the specification checked
+    """The four FMUs driven as fmucontainer's sequential mode does (the specification checked
     here, not a master of the package): initialise; propagate the outputs once in the
     initialisation order; then at every t_k, for each FMU in ORDER: set its inputs from the last
     values read, fmi2DoStep(t_k, h), read its outputs."""

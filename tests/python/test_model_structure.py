@@ -1,6 +1,6 @@
-"""ModelStructure of the three FMUs and what tools do with it.
+"""ModelStructure of the four FMUs and what tools do with it.
 
-* The closed loop scenario → controller ↔ plant, wired as ``quadfmu.container.links`` wires
+* The closed loop scenario → controller ↔ sensor ↔ plant, wired as ``quadfmu.container.links`` wires
   ``QuadrotorLoop.fmu``, has no algebraic loop, neither at communication points (``<Outputs>``)
   nor in Initialization Mode (``<InitialUnknowns>``), read from the generated XML
   (``modelDescription/``, packaged unchanged into the FMUs). With the ``dependencies`` of the
@@ -72,14 +72,19 @@ def test_closed_loop_dependency_graph_has_no_cycle(phase):
     if phase == "step":
         assert order.index(("QuadrotorPlant", "x")) < order.index(("QuadrotorController", "thrust"))
         assert ("QuadrotorController", "x") in graph[("QuadrotorController", "thrust")]
+        # through the sensor: plant x → sensor x → measured.x → controller x
+        assert ("QuadrotorSensor", "measured.x") in graph[("QuadrotorController", "x")]
+        assert ("QuadrotorSensor", "x") in graph[("QuadrotorSensor", "measured.x")]
+        assert ("QuadrotorPlant", "x") in graph[("QuadrotorSensor", "x")]
     assert not graph[("QuadrotorPlant", "z")] - {("QuadrotorPlant", "init.z")}
 
 
 @pytest.mark.parametrize("other", ["QuadrotorPlant", "QuadrotorScenario"])
 def test_without_initial_dependencies_the_loop_is_algebraic(other):
     """The negative control: the XML as it was (InitialUnknowns without ``dependencies``): the
-    controller and the plant, and the controller and the scenario, each form a loop."""
-    pair = {"QuadrotorController", other}
+    controller and the plant (through the sensor), and the controller and the scenario, each
+    form a loop."""
+    pair = {"QuadrotorController", other} | ({"QuadrotorSensor"} if other == "QuadrotorPlant" else set())
     graph = _graph("init", drop_initial_dependencies=True)
     sub = {n: {p for p in preds if p[0] in pair} for n, preds in graph.items() if n[0] in pair}
     with pytest.raises(CycleError) as e:

@@ -35,6 +35,8 @@ def test_paper_prints_table3_beside_table2_and_tuned(fmu_dir: Path, tmp_path: Pa
 
 
 def test_pose_noise_reaches_the_controller_only_and_is_reproducible(fmu_dir: Path):
+    # The noise is QuadrotorSensor's (tests/python/test_sensor.py): the controller reads its
+    # measured pose, the plant's log and the metrics the true one.
     # Hover at the start point (init.z = reference z = 1): without noise the torques stay ~0.
     cfg = dict(fmu_dir=fmu_dir, stop=0.5, start_values={"plant.init.z": 1.0})
     clean = run(3, "hover", **cfg)

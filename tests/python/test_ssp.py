@@ -8,7 +8,8 @@
 * the parameters bound in the .ssv reach the FMUs (a changed scenario code changes the run);
 * fmpy's SSP master is the Jacobi master quadfmu.ssp describes: bit for bit against a hand-written
   Jacobi loop over the same FMUs (connectors start at 0, every FMU stepped on the outputs of the
-  previous step, so the plant applies the command one step late);
+  previous step, so the controller measures the pose one step late and the plant applies the
+  command one step late);
 * against the two-FMU fmpy loop (quadfmu.simulation, no delay): within RTOL_J (below).
 """
 
@@ -137,6 +138,10 @@ def test_bound_parameters_reach_the_fmus(ssp_path, tmp_path):
     assert values["controller.allocation"] == 0.0  # the .ssv's "false", as fmpy needs it
     assert values["scenario.disturbance"] == 1.0
     assert values["scenario.scenario"] == "1"
+    # the pose noise: the sensor's sigmas on the pose and its seed, at their defaults (none)
+    assert {k: float(v) for k, v in values.items() if k.startswith("sensor.")} == {
+        **{f"sensor.sigma.{c}": 0.0 for c in ("x", "y", "z", "phi", "theta", "psi")},
+        "sensor.seed": 0.0}
     # the same archive with the hover scenario bound: the reference becomes (0, 0, 1)
     hover = tmp_path / "hover.ssp"
     with zipfile.ZipFile(ssp_path) as z, zipfile.ZipFile(hover, "w") as out:
