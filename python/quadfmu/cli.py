@@ -111,8 +111,9 @@ def _common(parser: argparse.ArgumentParser) -> None:
                         help="instantiate the FMUs with loggingOn = true")
     parser.add_argument("--pose-noise", type=pose_noise, default=None,
                         metavar="SIGMA_POS,SIGMA_ATT,SEED",
-                        help="Gaussian noise on the pose the controller measures (m, rad, seed); "
-                             "the tuning report uses 1e-3,1e-3,1")
+                        help="Gaussian noise on the pose the controller measures (m, rad, seed): "
+                             "QuadrotorSensor's sigma.x..sigma.psi and seed; the tuning report "
+                             "uses 1e-3,1e-3,1")
     parser.add_argument("--vehicle", default=None, metavar="NAME",
                         help="apply a vehicle preset vehicles/NAME.json to both FMUs "
                              "(before --gains and --param)")
