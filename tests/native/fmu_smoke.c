@@ -7,9 +7,12 @@
  * With `trace` it prints instead, for the comparison of the win64 binary under Wine with the
  * linux64 one (tests/native/wine-compare.sh, `make wine-test`): every step's controller command
  * and plant state as the bits of each double (16 hex digits, exact whatever the C runtime's
- * printf), then the host's ISE of x, y, z and the final state with %.17g for people.
+ * printf), then the host's ISE of x, y, z and the final state with %.17g for people. Given a
+ * sensor library after `trace`, QuadrotorSensor sits between the plant and the controller with
+ * pose noise (sigma 1 mm / 1 mrad on the pose, 0.01 on the rates, seed 7) and each row also
+ * holds its twelve measured values: the noise stream is compared bit for bit too.
  *
- * usage: fmu_smoke <controller library> <plant library> [steps] [law] [trace]
+ * usage: fmu_smoke <controller library> <plant library> [steps] [law] [trace [sensor library]]
  *   law: the controller's `controller` parameter (1..4), 0 or absent: the FMU's default
  */
 #include <inttypes.h>
@@ -112,15 +115,36 @@ static fmi2Component start(struct Api *a, const char *name, const char *guid, in
     return c;
 }
 
+/* QuadrotorSensor with pose noise: sigma.x..sigma.psi (vr 24..29) 1e-3, sigma.vx..sigma.psi_dot
+ * (vr 30..35) 1e-2, seed (vr 48) 7 (docs/interface.md). */
+static fmi2Component start_sensor(struct Api *a) {
+    const fmi2ValueReference vr_seed = 48;
+    const int seed = 7;
+    fmi2ValueReference vr_sigma[12];
+    double sigma[12];
+    for (int i = 0; i < 12; i++) {
+        vr_sigma[i] = (fmi2ValueReference)(24 + i);
+        sigma[i] = i < 6 ? 1e-3 : 1e-2;
+    }
+    fmi2Component c = a->instantiate("sensor", 1, "{6e0c2a94-51d7-4b8e-93f2-7a1d4c5b8e06}", NULL,
+                                     &callbacks, 0, 1);
+    if (!c) return NULL;
+    if (a->set(c, vr_sigma, 12, sigma) || a->set_int(c, &vr_seed, 1, &seed)) return NULL;
+    if (a->setup(c, 0, 0.0, 0.0, 0, 0.0) || a->enter(c) || a->exit(c)) return NULL;
+    return c;
+}
+
 int main(int argc, char **argv) {
-    struct Api ca, pa;
+    struct Api ca, pa, sa;
     int steps = argc > 3 ? atoi(argv[3]) : 2000;
     int law = argc > 4 ? atoi(argv[4]) : 0;
     int trace = argc > 5 && strcmp(argv[5], "trace") == 0;
-    CHECK(argc > 2 && argc < 7 && (argc < 6 || trace) && law >= 0 && law <= 4,
-          "usage: fmu_smoke <controller lib> <plant lib> [steps] [law] [trace]");
+    int with_sensor = trace && argc > 6;
+    CHECK(argc > 2 && argc < 8 && (argc < 6 || trace) && law >= 0 && law <= 4,
+          "usage: fmu_smoke <controller lib> <plant lib> [steps] [law] [trace [sensor lib]]");
     CHECK(load(argv[1], &ca), "load controller library");
     CHECK(load(argv[2], &pa), "load plant library");
+    CHECK(!with_sensor || load(argv[6], &sa), "load sensor library");
     /* A wrong GUID gives NULL and a log line. */
     CHECK(ca.instantiate("bad", 1, "{00000000-0000-0000-0000-000000000000}", NULL, &callbacks, 0, 1) == NULL,
           "wrong GUID refused");
@@ -128,6 +152,14 @@ int main(int argc, char **argv) {
     fmi2Component ctrl = start(&ca, "controller", "{8c4e1d2a-6b3f-4a5e-9c7d-1f2e3a4b5c6d}", law);
     fmi2Component plant = start(&pa, "plant", "{3f9a7b1c-2d4e-4f60-8a1b-9c8d7e6f5a4b}", 0);
     CHECK(ctrl && plant, "instantiate and initialise both FMUs");
+    fmi2Component sensor = with_sensor ? start_sensor(&sa) : NULL;
+    CHECK(!with_sensor || sensor, "instantiate and initialise the sensor");
+    /* Sensor inputs x..psi_dot 0..11, outputs measured.x..measured.psi_dot 12..23. */
+    fmi2ValueReference s_in[12], s_out[12];
+    for (int i = 0; i < 12; i++) {
+        s_in[i] = (fmi2ValueReference)i;
+        s_out[i] = (fmi2ValueReference)(12 + i);
+    }
 
     /* Value references: controller inputs 0..15 (refs, pose, rates), outputs thrust..tau_z 16..19;
      * plant inputs thrust..tau_z 0..3, d_x..d_psi 8..13, outputs x..psi_dot 14..25
@@ -139,28 +171,35 @@ int main(int argc, char **argv) {
     double d[6] = {0.5, -0.5, -2.0, 0.2, 0.2, 0.2};
     CHECK(pa.set(plant, p_d, 6, d) == 0, "set disturbances");
 
-    double in[16], u[4], y[12], ise[3] = {0.0, 0.0, 0.0};
+    double in[16], u[4], y[12], m[12], ise[3] = {0.0, 0.0, 0.0};
     const double h = 1e-3;
     for (int k = 0; k < steps; k++) {
         double t = k * h;
         CHECK(pa.get(plant, p_y, 12, y) == 0, "plant getReal");
         in[0] = 1.0; in[1] = 0.5; in[2] = 2.0; in[3] = 1.0; /* step reference, psi 1 rad */
-        memcpy(in + 4, y, sizeof y);
+        if (with_sensor) {
+            CHECK(sa.set(sensor, s_in, 12, y) == 0, "sensor setReal");
+            CHECK(sa.get(sensor, s_out, 12, m) == 0, "sensor getReal");
+            memcpy(in + 4, m, sizeof m);
+        } else {
+            memcpy(in + 4, y, sizeof y);
+        }
         CHECK(ca.set(ctrl, c_in, 16, in) == 0, "controller setReal");
         CHECK(ca.get(ctrl, c_out, 4, u) == 0, "controller getReal");
         CHECK(pa.set(plant, p_u, 4, u) == 0, "plant setReal");
         for (int i = 0; i < 3; i++) ise[i] += (y[i] - in[i]) * (y[i] - in[i]) * h;
         if (trace) {
             printf("%d", k);
-            for (int i = 0; i < 16; i++) {
+            for (int i = 0; i < (with_sensor ? 28 : 16); i++) {
                 uint64_t bits;
-                memcpy(&bits, i < 4 ? &u[i] : &y[i - 4], sizeof bits);
+                memcpy(&bits, i < 4 ? &u[i] : i < 16 ? &y[i - 4] : &m[i - 16], sizeof bits);
                 printf(" %016" PRIx64, bits);
             }
             printf("\n");
         }
         CHECK(pa.step(plant, t, h, 1) == 0, "plant doStep");
         CHECK(ca.step(ctrl, t, h, 1) == 0, "controller doStep");
+        CHECK(!with_sensor || sa.step(sensor, t, h, 1) == 0, "sensor doStep");
     }
     CHECK(pa.get(plant, p_y, 12, y) == 0, "final plant getReal");
 
@@ -174,6 +213,10 @@ int main(int argc, char **argv) {
     ca.terminate(ctrl);
     ca.free_instance(ctrl);
     pa.free_instance(plant);
+    if (with_sensor) {
+        sa.terminate(sensor);
+        sa.free_instance(sensor);
+    }
     if (trace) {
         printf("ise %.17g %.17g %.17g\nfinal", ise[0], ise[1], ise[2]);
         for (int i = 0; i < 12; i++) printf(" %.17g", y[i]);

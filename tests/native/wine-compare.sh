@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # make wine-test: the packaged win64 binary run, and compared with the linux64 one.
 #
-# Extracts binaries/win64/*.dll and binaries/linux64/*.so from target/fmu/QuadrotorController.fmu
-# and QuadrotorPlant.fmu, builds the C host tests/native/fmu_smoke.c for win64 (mingw-w64) and
-# linux64 (gcc), runs its closed loop for each of the four control laws under Wine (headless,
-# WINEPREFIX in target/wine/prefix) and natively, and fails unless every step's controller
-# command and plant state, every logger message and the exit status agree bit for bit.
+# Extracts binaries/win64/*.dll and binaries/linux64/*.so from target/fmu/QuadrotorController.fmu,
+# QuadrotorPlant.fmu and QuadrotorSensor.fmu, builds the C host tests/native/fmu_smoke.c for win64
+# (mingw-w64) and linux64 (gcc), runs its closed loop (plant -> sensor with pose noise ->
+# controller -> plant) for each of the four control laws under Wine (headless, WINEPREFIX in
+# target/wine/prefix) and natively, and fails unless every step's controller command, plant
+# state and measured pose (the sensor's noise stream), every logger message and the exit status
+# agree bit for bit.
 #
 # Wine 8.0 (Debian 12) lacks bcryptprimitives.dll, which Rust's std imports; the test-only shim
 # tests/native/bcryptprimitives_shim.c is built beside the host exe (README, "The win64 binary").
@@ -18,7 +20,7 @@ ROOT=$PWD
 OUT=target/wine
 STEPS=${WINE_TEST_STEPS:-5000}
 LAWS=${WINE_TEST_LAWS:-1 2 3 4}
-MODELS=(QuadrotorController QuadrotorPlant)
+MODELS=(QuadrotorController QuadrotorPlant QuadrotorSensor)
 CFLAGS=(-O1 -Wall -Wextra -Werror)
 LIMIT=(timeout 300)  # no run may hang CI (exit 124)
 
@@ -54,6 +56,8 @@ DLL_C=$OUT/fmu/QuadrotorController/binaries/win64/QuadrotorController.dll
 DLL_P=$OUT/fmu/QuadrotorPlant/binaries/win64/QuadrotorPlant.dll
 SO_C=$OUT/fmu/QuadrotorController/binaries/linux64/QuadrotorController.so
 SO_P=$OUT/fmu/QuadrotorPlant/binaries/linux64/QuadrotorPlant.so
+DLL_S=$OUT/fmu/QuadrotorSensor/binaries/win64/QuadrotorSensor.dll
+SO_S=$OUT/fmu/QuadrotorSensor/binaries/linux64/QuadrotorSensor.so
 imports=$(x86_64-w64-mingw32-objdump -p "$DLL_C" | sed -n 's/^[[:space:]]*DLL Name: //p' | tr '\n' ' ')
 echo "wine-test: the win64 DLL imports: $imports"
 # Bit identity is expected because the math is the `libm` crate, compiled into both binaries
@@ -61,10 +65,10 @@ echo "wine-test: the win64 DLL imports: $imports"
 # C math functions the binaries define or import after all; the exact ones (sqrt, floor, ceil,
 # round, trunc, fmod, fma: correctly rounded by definition) cannot differ.
 MATH='^(a?(sin|cos|tan)h?|atan2|exp(2|m1)?|log(2|10|1p)?|pow|sqrt|cbrt|hypot|fmod|fma|floor|ceil|round|trunc)f?$'
-crt_math=$( { for f in "$DLL_C" "$DLL_P"; do x86_64-w64-mingw32-nm "$f" | awk -v f="${f##*/}" '{print $NF, f}'; done
-             for f in "$SO_C" "$SO_P"; do nm "$f" | awk -v f="${f##*/}" '{sub(/@.*/, "", $NF); print $NF, f}'; done; } |
+crt_math=$( { for f in "$DLL_C" "$DLL_P" "$DLL_S"; do x86_64-w64-mingw32-nm "$f" | awk -v f="${f##*/}" '{print $NF, f}'; done
+             for f in "$SO_C" "$SO_P" "$SO_S"; do nm "$f" | awk -v f="${f##*/}" '{sub(/@.*/, "", $NF); print $NF, f}'; done; } |
            awk -v re="$MATH" '$1 ~ re {print $1 " (" $2 ")"}' | sort -u | paste -sd ' ' || true)
-echo "wine-test: C math functions in the four binaries: ${crt_math:-none}"
+echo "wine-test: C math functions in the six binaries: ${crt_math:-none}"
 
 # The host for both platforms; the shim beside the exe, where the loader looks first.
 # __USE_MINGW_ANSI_STDIO: mingw's C99 printf for the %.17g summary (the trace is printed as bits).
@@ -104,11 +108,11 @@ failed=0
 for law in $LAWS; do
     r=$OUT/run/law$law
     set +e
-    "${LIMIT[@]}" "$OUT/bin/fmu_smoke" "$SO_C" "$SO_P" "$STEPS" "$law" trace >"$r.linux.out" 2>"$r.linux.err"
+    "${LIMIT[@]}" "$OUT/bin/fmu_smoke" "$SO_C" "$SO_P" "$STEPS" "$law" trace "$SO_S" >"$r.linux.out" 2>"$r.linux.err"
     rc_linux=$?
     t0=$EPOCHREALTIME
     "${LIMIT[@]}" wine "$OUT/bin/fmu_smoke.exe" "$(winpath "$DLL_C")" "$(winpath "$DLL_P")" "$STEPS" "$law" trace \
-        >"$r.win64.raw" 2>"$r.win64.err.raw"
+        "$(winpath "$DLL_S")" >"$r.win64.raw" 2>"$r.win64.err.raw"
     rc_win=$?
     secs=$(elapsed "$t0" 2)
     set -e
@@ -134,7 +138,7 @@ for law in $LAWS; do
         diff "$r.linux.err" "$r.win64.err" | head -6 || true
         failed=$((failed + 1)); continue
     fi
-    echo "ok     $what: win64 under Wine = linux64 bit for bit ($((rows * 16)) doubles," \
+    echo "ok     $what: win64 under Wine = linux64 bit for bit ($((rows * 28)) doubles," \
          "$(wc -l <"$r.linux.err") logger messages; Wine run ${secs} s)"
     echo "       $(grep '^ise' "$r.linux.out")"
     echo "       $(grep '^final' "$r.linux.out" | cut -d' ' -f1-4) ..."

@@ -53,3 +53,36 @@ def test_c_host_compiles_for_win64(tmp_path):
         pytest.fail("x86_64-w64-mingw32-gcc missing: apt-get install gcc-mingw-w64-x86-64")
     subprocess.run(["x86_64-w64-mingw32-gcc", "-O1", "-Wall", "-Wextra", "-Werror", "-o",
                     str(tmp_path / "fmu_smoke.exe"), str(SRC)], check=True)
+
+
+def test_c_host_traces_the_loop_with_the_sensor(libs):
+    """The trace `make wine-test` compares across platforms, with QuadrotorSensor in the loop:
+    28 values a row (command, plant state, measured pose and rates), the measurement the plant's
+    state plus noise of the stated sigmas, and the run differing from the one without it."""
+    out, paths = libs
+    sensor_fmu = ROOT / "target/fmu/QuadrotorSensor.fmu"
+    if not sensor_fmu.exists():
+        pytest.skip("target/fmu/QuadrotorSensor.fmu absent: run ./build-fmu first")
+    with zipfile.ZipFile(sensor_fmu) as z:
+        z.extractall(out / "QuadrotorSensor")
+    sensor = out / "QuadrotorSensor/binaries/linux64/QuadrotorSensor.so"
+    exe = out / "fmu_smoke_trace"
+    subprocess.run(["gcc", "-O1", "-Wall", "-Wextra", "-Werror", "-o", str(exe), str(SRC), "-ldl"],
+                   check=True)
+    base = [str(exe), str(paths["QuadrotorController"]), str(paths["QuadrotorPlant"]), "500", "1",
+            "trace"]
+    with_sensor = subprocess.run(base + [str(sensor)], capture_output=True, text=True, timeout=120)
+    without = subprocess.run(base, capture_output=True, text=True, timeout=120)
+    assert with_sensor.returncode == 0 and without.returncode == 0, with_sensor.stderr
+    rows = [line.split() for line in with_sensor.stdout.splitlines() if line[:1].isdigit()]
+    assert len(rows) == 500 and all(len(r) == 29 for r in rows)
+    import struct
+
+    def value(bits: str) -> float:
+        return struct.unpack("<d", bytes.fromhex(bits)[::-1])[0]
+
+    errors = [[value(r[17 + i]) - value(r[5 + i]) for i in range(12)] for r in rows]
+    pose_sd = (sum(e[0] ** 2 for e in errors) / len(errors)) ** 0.5
+    rate_sd = (sum(e[6] ** 2 for e in errors) / len(errors)) ** 0.5
+    assert 0.8e-3 < pose_sd < 1.2e-3 and 0.8e-2 < rate_sd < 1.2e-2, (pose_sd, rate_sd)
+    assert with_sensor.stdout != without.stdout
