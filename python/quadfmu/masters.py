@@ -5,13 +5,14 @@ scenario (CGNFTSMC, FMU defaults) over t_k = k·h < stop and returns the ISE per
 the raw reference, Σ e_k²·h), J and the number of steps:
 
 * :func:`fmpy_loop`: quadfmu.simulation.simulate, the fmpy loop ordered by dependencies
-  (plant outputs → controller → plant inputs): no delay;
+  (plant outputs → (sensor →) controller → plant inputs): no delay;
 * :func:`container`: QuadrotorLoop.fmu (fmucontainer, sequential, inner step 1 ms whatever h);
 * :func:`ssp_fmpy`: QuadrotorLoop.ssp in fmpy's SSP master (quadfmu.ssp): Jacobi, one step of
-  delay on the command, connectors start at 0;
-* :func:`libcosim`: the three FMUs in libcosim (libcosimpy), connected as
-  quadfmu.container.links, fixed-step Jacobi master: one step of delay, initial outputs
-  exchanged at initialisation.
+  delay on the measured pose (sensor → controller) and one on the command, connectors start
+  at 0;
+* :func:`libcosim`: the four FMUs in libcosim (libcosimpy), connected as
+  quadfmu.container.links, fixed-step Jacobi master: one step of delay on the measured pose
+  and one on the command, initial outputs exchanged at initialisation.
 """
 
 from __future__ import annotations
@@ -92,6 +93,7 @@ def libcosim(fmu_dir: Path, h: float, stop: float = STOP) -> dict[str, Any]:
 MASTERS: dict[str, tuple[str, Callable[..., dict[str, Any]]]] = {
     "fmpy_loop": ("Gauss-Seidel by dependencies, no delay", fmpy_loop),
     "container": ("fmucontainer sequential, inner step 1 ms, disturbance one sample early", container),
-    "ssp_fmpy": ("Jacobi, one step of command delay, connectors start at 0", ssp_fmpy),
-    "libcosim": ("Jacobi, one step of command delay", libcosim),
+    "ssp_fmpy": ("Jacobi, one step of delay on the measured pose and on the command, connectors "
+                 "start at 0", ssp_fmpy),
+    "libcosim": ("Jacobi, one step of delay on the measured pose and on the command", libcosim),
 }

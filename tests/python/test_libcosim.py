@@ -45,11 +45,13 @@ def test_libcosim_closed_loop_reaches_the_step_reference():
         assert abs(got - want) < 5e-3, (x, y, z, psi)
 
 
-def test_libcosim_runs_the_three_fmu_loop_with_one_step_of_delay(fmu_dir):
-    """libcosim's fixed-step master is a Jacobi master: on the scenario → controller ↔ plant
-    loop (quadfmu.masters.libcosim, connections quadfmu.container.links) its ISE equals a
+def test_libcosim_runs_the_loop_with_one_step_of_delay(fmu_dir):
+    """libcosim's fixed-step master is a Jacobi master: on the scenario → controller ↔ sensor ↔
+    plant loop (quadfmu.masters.libcosim, connections quadfmu.container.links) its ISE equals a
     hand-written Jacobi loop started from the FMUs' initial outputs (tests/python/jacobi.py) to
-    rounding, and differs from the two-FMU fmpy loop, which has no delay, by the delay's cost."""
+    rounding, and differs from the fmpy loop, which has no delay, by the delays' cost (one step
+    on the measured pose, one on the command). At 1 ms the two nearly cancel on J (+0.01 % over
+    40 s, docs/masters.json), so the cost is checked at 10 ms (+5.3 % over 40 s)."""
     pytest.importorskip("libcosimpy")
     from jacobi import jacobi_loop
     from quadfmu.masters import fmpy_loop, libcosim
@@ -60,6 +62,6 @@ def test_libcosim_runs_the_three_fmu_loop_with_one_step_of_delay(fmu_dir):
     assert cosim["steps"] == len(hand["x"]) == 5000
     for axis, value in zip("xyz", hand["ise"]):
         assert cosim["ise"][axis] == pytest.approx(value, rel=1e-9), axis
-    no_delay = fmpy_loop(fmu_dir, h, stop)
-    relative = cosim["J"] / no_delay["J"] - 1
-    assert 1e-4 < abs(relative) < 0.01, relative  # 40 s: +0.13 % (docs/masters.json)
+    h = 1e-2
+    relative = libcosim(fmu_dir, h, stop)["J"] / fmpy_loop(fmu_dir, h, stop)["J"] - 1
+    assert 0.01 < relative < 0.1, relative  # 5 s: +5.2 %

@@ -10,7 +10,7 @@
   Jacobi loop over the same FMUs (connectors start at 0, every FMU stepped on the outputs of the
   previous step, so the controller measures the pose one step late and the plant applies the
   command one step late);
-* against the two-FMU fmpy loop (quadfmu.simulation, no delay): within RTOL_J (below).
+* against the fmpy loop (quadfmu.simulation, no delay): within RTOL_J (below).
 """
 
 from __future__ import annotations
@@ -34,13 +34,13 @@ NS = {"ssd": ssp.NS["ssd"], "ssc": ssp.NS["ssc"], "ssv": ssp.NS["ssv"]}
 #: The paper scenario, shortened (J is almost all start-up: 10 s hold most of the 40 s ISE).
 STOP = 10.0
 H = 1e-3
-#: Relative tolerance on J (ISE x + y + z) of the SSP run in fmpy against the two-FMU loop at
-#: h = 1 ms. Two things separate them, both from fmpy's Jacobi master (quadfmu.ssp): the plant
-#: applies u_{k-1} instead of u_k (one step of delay: +0.13 % on J over 40 s, measured with
-#: libcosim, which exchanges the initial outputs: docs/masters.json), and every connector starts
-#: at 0.0, so the first step has zero thrust and a zero reference (+0.53 % more, mostly the
-#: plant's first step without thrust). Measured: +0.66 % over 10 s and over 40 s (J is
-#: start-up). RTOL_J leaves a 3x margin.
+#: Relative tolerance on J (ISE x + y + z) of the SSP run in fmpy against the fmpy loop at
+#: h = 1 ms. Two things separate them, both from fmpy's Jacobi master (quadfmu.ssp): the
+#: controller gets the sensor's measurement of y_{k-1} and the plant applies u_{k-1} instead of
+#: u_k (a step of delay on each: +0.01 % on J over 40 s at 1 ms, measured with libcosim, which
+#: exchanges the initial outputs: docs/masters.json), and every connector starts at 0.0, so the
+#: first step has zero thrust and a zero reference (+0.53 % more, mostly the plant's first step
+#: without thrust). Measured: +0.54 % over 40 s (J is start-up). RTOL_J leaves a 3x margin.
 RTOL_J = 0.02
 #: Largest position difference over the run [m]: measured 3.1 / 11.5 / 10.2 mm on x / y / z,
 #: during the start-up (the vehicle covers 1 m across and 2 m up in ≈ 2 s).
@@ -168,7 +168,7 @@ def test_fmpy_ssp_master_is_a_jacobi_master_bit_for_bit(ssp_path, fmu_dir):
     assert rows["plant.z"][0] < 0
 
 
-def test_fmpy_ssp_run_agrees_with_the_two_fmu_loop(ssp_path, fmu_dir):
+def test_fmpy_ssp_run_agrees_with_the_fmpy_loop(ssp_path, fmu_dir):
     rows = ssp.simulate(ssp_path, stop_time=STOP - H / 2, step_size=H)  # steps t_k < STOP
     loop = run(RunConfig(fmu_dir=fmu_dir, controller=1, scenario="paper", step=H, stop=STOP))
     ise = compute_metrics(loop)["ise"]
