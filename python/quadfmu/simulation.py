@@ -322,7 +322,10 @@ class CoSimulation:
         uses_fmu = self.scenario.code is not None
         self._own_fmus = fmus is None
         if fmus is None:
-            fmus = LoopFmus(config.fmu_dir, config.logging_on, scenario=uses_fmu)
+            # The sensor when the run may need it (a folder of FMUs from before it existed
+            # still runs noise-free).
+            sensor = config.pose_noise is not None or sensor_fmu_path(config.fmu_dir).is_file()
+            fmus = LoopFmus(config.fmu_dir, config.logging_on, scenario=uses_fmu, sensor=sensor)
         elif uses_fmu and fmus.scenario is None:
             raise ParameterError("the scenario needs QuadrotorScenario.fmu, and these LoopFmus "
                                  "were made without it (scenario=False)")

@@ -234,3 +234,15 @@ def test_the_container_follows_the_schedule_with_noise_bit_for_bit(fmu_dir, eval
     )
     assert {k: got[k] for k in METRICS} == expected
     assert PLANT_FMU  # (the plant is in the schedule with its defaults)
+
+
+def test_a_folder_without_the_sensor_runs_noise_free_only(fmu_dir: Path, tmp_path: Path):
+    from quadfmu.errors import FmuFileError
+
+    for model in (CONTROLLER_FMU, PLANT_FMU, SCENARIO_FMU):
+        (tmp_path / f"{model}.fmu").symlink_to(fmu_dir / f"{model}.fmu")
+    cfg = dict(controller=1, scenario="hover", stop=0.05)
+    old = run(RunConfig(fmu_dir=tmp_path, **cfg))
+    assert np.array_equal(old.data, run(RunConfig(fmu_dir=fmu_dir, **cfg)).data)
+    with pytest.raises(FmuFileError, match="QuadrotorSensor.fmu"):
+        run(RunConfig(fmu_dir=tmp_path, pose_noise=NOISE, **cfg))
