@@ -8,8 +8,9 @@
 * the parameters bound in the .ssv reach the FMUs (a changed scenario code changes the run);
 * fmpy's SSP master is the Jacobi master quadfmu.ssp describes: bit for bit against a hand-written
   Jacobi loop over the same FMUs (connectors start at 0, every FMU stepped on the outputs of the
-  previous step, so the plant applies the command one step late);
-* against the two-FMU fmpy loop (quadfmu.simulation, no delay): within RTOL_J (below).
+  previous step, so the controller measures the pose one step late and the plant applies the
+  command one step late);
+* against the fmpy loop (quadfmu.simulation, no delay): within RTOL_J (below).
 """
 
 from __future__ import annotations
@@ -33,13 +34,13 @@ NS = {"ssd": ssp.NS["ssd"], "ssc": ssp.NS["ssc"], "ssv": ssp.NS["ssv"]}
 #: The paper scenario, shortened (J is almost all start-up: 10 s hold most of the 40 s ISE).
 STOP = 10.0
 H = 1e-3
-#: Relative tolerance on J (ISE x + y + z) of the SSP run in fmpy against the two-FMU loop at
-#: h = 1 ms. Two things separate them, both from fmpy's Jacobi master (quadfmu.ssp): the plant
-#: applies u_{k-1} instead of u_k (one step of delay: +0.13 % on J over 40 s, measured with
-#: libcosim, which exchanges the initial outputs: docs/masters.json), and every connector starts
-#: at 0.0, so the first step has zero thrust and a zero reference (+0.53 % more, mostly the
-#: plant's first step without thrust). Measured: +0.66 % over 10 s and over 40 s (J is
-#: start-up). RTOL_J leaves a 3x margin.
+#: Relative tolerance on J (ISE x + y + z) of the SSP run in fmpy against the fmpy loop at
+#: h = 1 ms. Two things separate them, both from fmpy's Jacobi master (quadfmu.ssp): the
+#: controller gets the sensor's measurement of y_{k-1} and the plant applies u_{k-1} instead of
+#: u_k (a step of delay on each: +0.01 % on J over 40 s at 1 ms, measured with libcosim, which
+#: exchanges the initial outputs: docs/masters.json), and every connector starts at 0.0, so the
+#: first step has zero thrust and a zero reference (+0.53 % more, mostly the plant's first step
+#: without thrust). Measured: +0.54 % over 40 s (J is start-up). RTOL_J leaves a 3x margin.
 RTOL_J = 0.02
 #: Largest position difference over the run [m]: measured 3.1 / 11.5 / 10.2 mm on x / y / z,
 #: during the start-up (the vehicle covers 1 m across and 2 m up in ≈ 2 s).
@@ -137,6 +138,10 @@ def test_bound_parameters_reach_the_fmus(ssp_path, tmp_path):
     assert values["controller.allocation"] == 0.0  # the .ssv's "false", as fmpy needs it
     assert values["scenario.disturbance"] == 1.0
     assert values["scenario.scenario"] == "1"
+    # the pose noise: the sensor's sigmas on the pose and its seed, at their defaults (none)
+    assert {k: float(v) for k, v in values.items() if k.startswith("sensor.")} == {
+        **{f"sensor.sigma.{c}": 0.0 for c in ("x", "y", "z", "phi", "theta", "psi")},
+        "sensor.seed": 0.0}
     # the same archive with the hover scenario bound: the reference becomes (0, 0, 1)
     hover = tmp_path / "hover.ssp"
     with zipfile.ZipFile(ssp_path) as z, zipfile.ZipFile(hover, "w") as out:
@@ -163,7 +168,7 @@ def test_fmpy_ssp_master_is_a_jacobi_master_bit_for_bit(ssp_path, fmu_dir):
     assert rows["plant.z"][0] < 0
 
 
-def test_fmpy_ssp_run_agrees_with_the_two_fmu_loop(ssp_path, fmu_dir):
+def test_fmpy_ssp_run_agrees_with_the_fmpy_loop(ssp_path, fmu_dir):
     rows = ssp.simulate(ssp_path, stop_time=STOP - H / 2, step_size=H)  # steps t_k < STOP
     loop = run(RunConfig(fmu_dir=fmu_dir, controller=1, scenario="paper", step=H, stop=STOP))
     ise = compute_metrics(loop)["ise"]
