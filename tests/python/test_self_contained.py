@@ -23,3 +23,12 @@ def test_licence_files_exist_and_readme_names_them():
     licence = readme.split("## Licence", 1)[1]
     for name in ("LICENSE-MIT", "LICENSE-APACHE"):
         assert f"]({name})" in licence, f"README's licence section does not link {name}"
+
+
+def test_changelog_has_unreleased_and_the_current_version():
+    text = (ROOT / "CHANGELOG.md").read_text()
+    assert "Keep a Changelog" in text
+    headings = re.findall(r"^## (.+)$", text, re.M)
+    assert headings[0] == "[Unreleased]"
+    assert any(re.fullmatch(rf"\[{re.escape(_workspace()['version'])}\] - \d{{4}}-\d{{2}}-\d{{2}}", h)
+               for h in headings), headings
