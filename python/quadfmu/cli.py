@@ -130,9 +130,24 @@ class _Parser(argparse.ArgumentParser):
         raise SystemExit(EXIT_ERROR)
 
 
+class _Version(argparse.Action):
+    """``--version``: the project version and git revision, and the FMUs' (computed when asked)."""
+
+    def __init__(self, option_strings, dest=argparse.SUPPRESS, **kwargs) -> None:
+        super().__init__(option_strings, dest, nargs=0, default=argparse.SUPPRESS, **kwargs)
+
+    def __call__(self, parser, namespace, values, option_string=None) -> None:
+        from .version import version_text
+
+        print(version_text())
+        parser.exit(0)
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The argparse parser of ``python -m quadfmu``."""
     parser = _Parser(prog="quadfmu", description=__doc__.splitlines()[0])
+    parser.add_argument("--version", action=_Version,
+                        help="print the version and git revision of quadfmu and of the FMUs")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
     run_p = sub.add_parser("run", help="one closed-loop run")
     run_p.add_argument("--controller", type=controller_id, default=None,

@@ -1,14 +1,17 @@
 //! Packages every exported model into `<out>/<modelIdentifier>.fmu` (deterministic zip).
 //!
-//! Usage: `package-fmu --linux64 <lib.so> [--win64 <lib.dll>] --out <dir>` (see `./build-fmu`).
-//! Without `--win64` the FMUs carry the linux64 binary only.
+//! Usage: `package-fmu --linux64 <lib.so> [--win64 <lib.dll>] [--revision <rev>] --out <dir>`
+//! (see `./build-fmu`). Without `--win64` the FMUs carry the linux64 binary only. With
+//! `--revision` (`./build-fmu` passes the git commit) the packaged modelDescription.xml's
+//! `version` and `generationTool` carry it (`fmi2_export::package::stamp_revision`); the
+//! committed `modelDescription/*.xml` keep the crate version only.
 
 use std::path::PathBuf;
 use std::process::ExitCode;
 
 fn run() -> Result<(), String> {
     let mut args = std::env::args().skip(1);
-    let (mut so, mut dll, mut out) = (None, None, None);
+    let (mut so, mut dll, mut out, mut revision) = (None, None, None, None);
     #[allow(unused_mut)]
     let mut models: Vec<&'static quadrotor_fmu::fmi::ModelEntry> =
         quadrotor_fmu::MODELS.iter().collect();
@@ -27,10 +30,12 @@ fn run() -> Result<(), String> {
             "--linux64" => so = Some(PathBuf::from(v)),
             "--win64" => dll = Some(PathBuf::from(v)),
             "--out" => out = Some(PathBuf::from(v)),
+            "--revision" => revision = Some(v),
             _ => return Err(format!("unknown argument {a}")),
         }
     }
-    let usage = "usage: package-fmu --linux64 <lib.so> [--win64 <lib.dll>] --out <dir>";
+    let usage =
+        "usage: package-fmu --linux64 <lib.so> [--win64 <lib.dll>] [--revision <rev>] --out <dir>";
     let (so, out) = match (so, out) {
         (Some(s), Some(o)) => (s, o),
         _ => return Err(usage.to_owned()),
@@ -59,8 +64,13 @@ fn run() -> Result<(), String> {
                 ));
             }
         }
-        let fmu = quadrotor_fmu::fmi::package::fmu_archive(entry, &so_bytes, dll_bytes.as_deref())
-            .map_err(|e| format!("{}: {e}", entry.model_identifier))?;
+        let fmu = quadrotor_fmu::fmi::package::fmu_archive_at_revision(
+            entry,
+            &so_bytes,
+            dll_bytes.as_deref(),
+            revision.as_deref(),
+        )
+        .map_err(|e| format!("{}: {e}", entry.model_identifier))?;
         let path = out.join(format!("{}.fmu", entry.model_identifier));
         std::fs::write(&path, fmu).map_err(|e| format!("{}: {e}", path.display()))?;
         let platforms = if dll.is_some() {

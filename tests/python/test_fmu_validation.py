@@ -6,6 +6,7 @@ Needs: fmpy, fmu-manipulation-toolbox (fmutool), pefile, pytest.
 
 import ctypes
 import math
+import re
 import shutil
 import sys
 import subprocess
@@ -56,6 +57,9 @@ def test_committed_model_description_is_packaged(fmu):
     with zipfile.ZipFile(path) as z:
         packaged = z.read("modelDescription.xml").decode()
     committed = (ROOT / "modelDescription" / f"{model_id}.xml").read_text()
+    # build-fmu stamps the git revision into version and generationTool (test_version.py).
+    packaged = re.sub(r'(version="[^"+]*)\+git\.[0-9A-Za-z.-]+"', r'\1"', packaged, count=1)
+    packaged = re.sub(r'(generationTool="[^"]*) \(git [0-9A-Za-z.-]+\)"', r'\1"', packaged, count=1)
     assert packaged == committed, "regenerate with `cargo run --bin gen-xml`, then ./build-fmu"
 
 

@@ -82,7 +82,22 @@ pub fn fmu_archive(
     linux64_so: &[u8],
     win64_dll: Option<&[u8]>,
 ) -> Result<Vec<u8>, PackageError> {
-    let xml = (entry.model_description)()?;
+    fmu_archive_at_revision(entry, linux64_so, win64_dll, None)
+}
+
+/// [`fmu_archive`], with the source revision the binaries were built from (a git commit, say)
+/// stamped into the archive's `modelDescription.xml` by [`stamp_revision`]. `None` packages the
+/// generated XML unchanged.
+pub fn fmu_archive_at_revision(
+    entry: &ModelEntry,
+    linux64_so: &[u8],
+    win64_dll: Option<&[u8]>,
+    revision: Option<&str>,
+) -> Result<Vec<u8>, PackageError> {
+    let mut xml = (entry.model_description)()?;
+    if let Some(rev) = revision {
+        xml = stamp_revision(&xml, rev)?;
+    }
     let html = (entry.documentation)()?;
     let names = entry_names(entry.model_identifier, win64_dll.is_some());
     let mut data: Vec<(&[u8], u32)> = vec![(xml.as_bytes(), 0o644), (linux64_so, 0o755)];
@@ -101,4 +116,83 @@ pub fn fmu_archive(
         zip.write_all(bytes)?;
     }
     Ok(zip.finish()?.into_inner())
+}
+
+/// `xml` (a generated `modelDescription.xml`) with `revision` added to the root element's
+/// `version` (as semver build metadata: `0.1.0` → `0.1.0+git.<revision>`) and `generationTool`
+/// (`quadrotor-fmu 0.1.0` → `quadrotor-fmu 0.1.0 (git <revision>)`) attributes; nothing else
+/// changes. The generated XML carries the crate version only, so that it stays the same from
+/// commit to commit (a golden file can be checked); the packager stamps the revision into the
+/// archive it builds. `revision` must be 1–64 ASCII letters, digits, `-` or `.` (a short hash,
+/// `-dirty`), so it needs no XML escaping and is valid build metadata.
+pub fn stamp_revision(xml: &str, revision: &str) -> Result<String, PackageError> {
+    let valid = !revision.is_empty()
+        && revision.len() <= 64
+        && revision
+            .bytes()
+            .all(|b| b.is_ascii_alphanumeric() || b == b'-' || b == b'.');
+    if !valid {
+        return Err(PackageError(format!(
+            "revision {revision:?}: use 1-64 ASCII letters, digits, '-' or '.'"
+        )));
+    }
+    let start = xml
+        .find("<fmiModelDescription")
+        .ok_or_else(|| PackageError("no <fmiModelDescription> element".to_owned()))?;
+    let end = start
+        + xml[start..]
+            .find('>')
+            .ok_or_else(|| PackageError("unterminated <fmiModelDescription>".to_owned()))?;
+    let mut root = xml[start..end].to_owned();
+    for (attribute, suffix) in [
+        (" version=\"", format!("+git.{revision}")),
+        (" generationTool=\"", format!(" (git {revision})")),
+    ] {
+        let at = root
+            .find(attribute)
+            .ok_or_else(|| PackageError(format!("no{}...\" attribute", attribute)))?
+            + attribute.len();
+        let close = at
+            + root[at..]
+                .find('"')
+                .ok_or_else(|| PackageError(format!("unterminated{}", attribute)))?;
+        root.insert_str(close, &suffix);
+    }
+    Ok(format!("{}{}{}", &xml[..start], root, &xml[end..]))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::stamp_revision;
+
+    const XML: &str = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<fmiModelDescription \
+        fmiVersion=\"2.0\" author=\"A\" version=\"0.1.0\" generationTool=\"tool 0.1.0\" \
+        numberOfEventIndicators=\"0\">\n  <ScalarVariable name=\"v\" version=\"x\"/>\n\
+        </fmiModelDescription>\n";
+
+    #[test]
+    fn stamp_changes_the_two_root_attributes_only() {
+        let out = stamp_revision(XML, "0123abcd4567-dirty").unwrap();
+        let expected = XML
+            .replace(
+                "version=\"0.1.0\"",
+                "version=\"0.1.0+git.0123abcd4567-dirty\"",
+            )
+            .replace(
+                "generationTool=\"tool 0.1.0\"",
+                "generationTool=\"tool 0.1.0 (git 0123abcd4567-dirty)\"",
+            );
+        assert_eq!(out, expected);
+        // The XML declaration's `version="1.0"`, fmiVersion and a child's attribute are kept.
+        assert!(out.starts_with("<?xml version=\"1.0\""));
+        assert!(out.contains("fmiVersion=\"2.0\"") && out.contains("name=\"v\" version=\"x\""));
+    }
+
+    #[test]
+    fn stamp_refuses_what_would_need_escaping_or_is_not_build_metadata() {
+        for bad in ["", "a\"b", "a b", "<x>", "rev&", &"a".repeat(65)] {
+            assert!(stamp_revision(XML, bad).is_err(), "{bad:?}");
+        }
+        assert!(stamp_revision("<other/>", "abc").is_err());
+    }
 }
