@@ -161,11 +161,16 @@ def test_bare_image_commands_are_here_and_from_the_packages_named():
     for cmd, source in bare.items():
         if source in ("rustup", "pyenv"):
             continue
-        path, chain = shutil.which(cmd), []
-        while path and len(chain) < 8:
-            chain += [path, path.replace("/usr/bin/", "/bin/", 1)]  # merged /usr: dpkg's path
-            target = os.readlink(path) if os.path.islink(path) else None
-            path = os.path.join(os.path.dirname(path), target) if target else None
+        chain: list[str] = []
+        # Every one on PATH: the image may have a second copy under /usr/local (its git).
+        for path in {os.path.join(d, cmd) for d in os.get_exec_path()
+                     if os.access(os.path.join(d, cmd), os.X_OK)}:
+            hops = 0
+            while path and hops < 4:
+                chain += [path, path.replace("/usr/bin/", "/bin/", 1)]  # merged /usr: dpkg's path
+                target = os.readlink(path) if os.path.islink(path) else None
+                path = os.path.join(os.path.dirname(path), target) if target else None
+                hops += 1
         chains[cmd] = chain
     listed = sorted({p for chain in chains.values() for p in chain})
     out = subprocess.run(["dpkg-query", "-S", *listed], capture_output=True, text=True).stdout
