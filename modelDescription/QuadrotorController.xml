@@ -232,7 +232,7 @@
     <ScalarVariable name="gravity_ff" valueReference="55" description="feed m*g forward in u_z (the z ESO then estimates the disturbance without gravity)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="invert_at_measured_yaw" valueReference="56" description="invert the virtual force at the measured yaw (true) or at the yaw TD&apos;s reference (false, SPEC)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="invert_at_measured_yaw" valueReference="56" description="invert the virtual force at the measured yaw (true) or at the yaw TD&apos;s reference (false, design §3)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="td_start_at_measurement" valueReference="57" description="start every TD at the first measurement (true) or at the first reference (false)" causality="parameter" variability="fixed" initial="exact">

@@ -174,7 +174,7 @@ fn parameters_set_in_one_call_are_validated_together() {
     assert_eq!(c.real(vr::<Controller>("x.k1")), 0.2);
 }
 
-/// SPEC §6 with a zero-order hold: outputs read right after `fmi2DoStep` (no input set since)
+/// design §6 with a zero-order hold: outputs read right after `fmi2DoStep` (no input set since)
 /// are the command of the step just taken; setting the inputs again takes the next sample.
 #[test]
 fn controller_outputs_hold_the_command_of_the_step_until_inputs_are_set() {

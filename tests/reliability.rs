@@ -201,7 +201,7 @@ fn a_discarded_parameter_change_leaves_the_outputs_bit_for_bit() {
 }
 
 /// Each input of each shipped model set to NaN or ±inf: fmi2Discard, logged, the value and the
-/// outputs unchanged, and the instance steps on (SPEC §7).
+/// outputs unchanged, and the instance steps on (design §7).
 #[test]
 fn non_finite_inputs_are_discarded_everywhere() {
     fn check<M: Model>() {

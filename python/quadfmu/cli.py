@@ -522,7 +522,7 @@ def cmd_crosscheck(args: argparse.Namespace) -> int:
 
 
 def cmd_tune(args: argparse.Namespace) -> int:
-    """``tune``: SPEC §9 tuning of one controller; writes tuning/<controller>.json and .ssv."""
+    """``tune``: design §9 tuning of one controller; writes tuning/<controller>.json and .ssv."""
     from .sweep import EvaluatorSpec, make_runner
     from .tune import EvaluationLog, cpu_count, header, search_space, summary, tune, write_ssv
 

@@ -8,7 +8,7 @@ Conventions (stated once, used everywhere):
 * ``RMS`` of e over the samples with ``t_k >= 10 s`` (the transient excluded); when stop <= 10 s,
   over the second half, ``t_k >= stop/2``.
 * Peak tilt = ``max acos(cos phi cos theta)`` (angle between body z and inertial z).
-* Chatter (SPEC §9) = mean over the samples ``k >= 1`` with ``t_k >= 3 s`` of
+* Chatter (design §9) = mean over the samples ``k >= 1`` with ``t_k >= 3 s`` of
   ``|tau_x,k - tau_x,k-1| + |tau_y,k - tau_y,k-1| + |tau_z,k - tau_z,k-1|`` [N m per step]; 0 when
   no sample is in the window. The scenario FMU (``QuadrotorScenario``) accumulates the same
   ISE, chatter, peak tilt, max error and RMS online, as FMU outputs.
@@ -28,7 +28,7 @@ from .results import RunResult
 
 AXES: tuple[str, ...] = ("x", "y", "z")
 
-#: Start of the chatter window (SPEC §9), s.
+#: Start of the chatter window (design §9), s.
 CHATTER_START = 3.0
 
 #: Default ESO comparison window: from 2 s on, excluding ESO_JUMP_WINDOW after each jump time.
@@ -70,7 +70,7 @@ def true_lumped_disturbance(
     """The lumped disturbance D per channel as each ESO defines it, ``η̈ = b0·u + D``:
     ``D_c = η̈_c − b0_c·u_c`` at every logged sample.
 
-    ``η̈_c`` is the plant's acceleration (its model, SPEC §2) from the plant's *actual*
+    ``η̈_c`` is the plant's acceleration (its model, design §2) from the plant's *actual*
     parameters ``plant`` (m, g, Ix, Iy, Iz, k1..k6 and, in rotor-speed mode ``input_mode = 2``,
     l, C_T, C_M, omega_min, omega_max, motor_tau), the logged ``state`` (N, 12: pose and rates),
     ``disturbance`` (N, 6) and the thrust and torques the plant applies: the controller's

@@ -5,7 +5,7 @@ from __future__ import annotations
 from types import MappingProxyType
 from typing import Mapping
 
-#: The six controller channels, in SPEC order.
+#: The six controller channels, in the order of design §5.
 CHANNELS: tuple[str, ...] = ("x", "y", "z", "phi", "theta", "psi")
 
 #: Plant outputs = measured pose and rates (also the controller's measurement inputs).

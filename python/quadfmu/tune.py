@@ -1,4 +1,4 @@
-"""SPEC §9's tuning protocol: one optimiser, one budget, one seed policy for all four controllers.
+"""Design §9's tuning protocol 1: one optimiser, one budget, one seed policy for all four controllers.
 
 * **Objective** ``J = ISE x + ISE y + ISE z`` of the paper scenario at h = 1 ms against the raw
   reference, read from the scenario FMU's outputs (``ise.*``).
@@ -38,7 +38,7 @@ from typing import Any, Callable, Collection, Mapping
 from .errors import QuadFmuError
 from .names import CHANNELS, CONTROLLERS
 
-#: SPEC §9 constraints.
+#: design §9 constraints.
 MAX_ERROR = 5.0
 MAX_TILT = math.radians(45.0)
 MAX_CHATTER = 0.02
@@ -52,7 +52,7 @@ FAILED = 1e12
 #: chatters far beyond the bound.
 SIGMA0 = 0.05
 
-#: Largest exponent denominator (SPEC §9).
+#: Largest exponent denominator (design §9).
 MAX_DENOMINATOR = 9
 
 #: What each law reads, per channel (besides the TD, which every law reads).

@@ -1,4 +1,4 @@
-"""Vehicle presets ``vehicles/<name>.json`` (SPEC §10): ``{"plant": {FMU variable: value},
+"""Vehicle presets ``vehicles/<name>.json`` (design §10): ``{"plant": {FMU variable: value},
 "controller": {FMU variable: value}, "source": "where the numbers come from"}``.
 
 A preset is checked before any run: every name must be a parameter of its FMU, and the vehicle

@@ -1,5 +1,5 @@
 //! `QuadrotorController`: the four-channel CGNFTSMC controller (and its baselines) as an FMI 2.0
-//! co-simulation model (SPEC §5–§6).
+//! co-simulation model (design §5–§6).
 //!
 //! Sampled data with direct feedthrough: after the inputs at `t` are set, the outputs are the
 //! command for `[t, t+h)` computed from them ([`quadcore::Controller::output`]); `fmi2DoStep`
@@ -364,7 +364,7 @@ fn table() -> Variables<Controller> {
     integer!(t, "controller", fixed, "control law: 1 CGNFTSMC (TD+ESO+NFTSMC), 2 NFTSMC without ESO, 3 PD+ESO, 4 PID-PID"; kind);
     integer!(t, "eso_method", fixed, "ESO discretisation: 1 ZOH current observer (stable for any step), 2 forward Euler (needs omega_o*h < 2)"; eso_method);
     boolean!(t, "gravity_ff", fixed, "feed m*g forward in u_z (the z ESO then estimates the disturbance without gravity)"; core.params.gravity_ff);
-    boolean!(t, "invert_at_measured_yaw", fixed, "invert the virtual force at the measured yaw (true) or at the yaw TD's reference (false, SPEC)"; core.params.invert_at_measured_yaw);
+    boolean!(t, "invert_at_measured_yaw", fixed, "invert the virtual force at the measured yaw (true) or at the yaw TD's reference (false, design §3)"; core.params.invert_at_measured_yaw);
     boolean!(t, "td_start_at_measurement", fixed, "start every TD at the first measurement (true) or at the first reference (false)"; core.params.td_start_at_measurement);
     real!(t, "mass", tunable, Some("kg"), "nominal mass for the gravity feed-forward"; core.params.mass);
     real!(t, "g", tunable, Some("m/s2"), "gravity for the feed-forward"; core.params.g);
@@ -434,7 +434,7 @@ impl Model for Controller {
         // Zero-order hold: until an input or a parameter is set, the outputs keep the command
         // of the step just taken. A master that reads outputs right after each step (a Jacobi
         // master, fmucontainer's sequential mode) so gets the command computed from the inputs
-        // it last set; one that sets the new inputs first gets the new sample (SPEC §6).
+        // it last set; one that sets the new inputs first gets the new sample (design §6).
         Ok(())
     }
 }

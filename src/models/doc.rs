@@ -85,6 +85,8 @@ const CONTROLLER_ABOUT: &str = concat!(
 const CONTROLLER_LAWS: &str = concat!(
     "<p>Per channel, e = reference − measurement, ė from the ESO (ė = v2 − ẑ2), ",
     "sig(x, a) = sign(x)|x|^a, sat(S, δ) = clamp(S/δ, −1, 1), sign(0) = 0.</p>",
+    "<p>How these laws correct the paper's (its garbled control law, its attitude exponents), ",
+    "and why: the repository's design document, <code>docs/design.md</code> §3.</p>",
     "<pre>",
     "TD (Han's fhan, two in cascade: (v1, v2) track the reference, (v3, v4) track v2)\n",
     "  x1 += h·x2;  x2 += h·fhan(x1 − v, x2, r, max(h0, h))\n",
@@ -184,6 +186,8 @@ const PLANT_MODEL: &str = concat!(
     "  f = C_T·Σϖi²;  τx = (√2/2)·l·C_T·(−ϖ1² − ϖ2² + ϖ3² + ϖ4²)\n",
     "  τy = (√2/2)·l·C_T·(−ϖ1² + ϖ2² + ϖ3² − ϖ4²);  τz = C_M·(ϖ1² − ϖ2² + ϖ3² − ϖ4²)",
     "</pre>",
+    "<p>How this corrects the paper's model (the z sign, the arm length in τx, τy, the ",
+    "singular mixer): the repository's design document, <code>docs/design.md</code> §2.</p>",
     "<table><thead><tr><th>symbol</th><th>parameter or input</th></tr></thead><tbody>",
     "<tr class=\"symbol\"><td>m, g</td><td><code class=\"var\">m</code>, <code class=\"var\">g</code></td></tr>",
     "<tr class=\"symbol\"><td>Ix, Iy, Iz</td><td><code class=\"var\">Ix</code>, ",

@@ -1,4 +1,4 @@
-//! `QuadrotorPlant`: the paper's Newton–Euler quadrotor (z up, SPEC §2) as an FMI 2.0
+//! `QuadrotorPlant`: the paper's Newton–Euler quadrotor (z up, design §2) as an FMI 2.0
 //! co-simulation model. No direct feedthrough: its outputs are its state at the communication
 //! point; `fmi2DoStep` integrates with RK4 over fixed sub-steps, inputs held.
 

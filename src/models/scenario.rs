@@ -1,5 +1,5 @@
 //! `QuadrotorScenario`: the named scenarios' reference and disturbance profiles, and online
-//! tracking/control metrics, as an FMI 2.0 co-simulation model (SPEC §8), so a closed loop
+//! tracking/control metrics, as an FMI 2.0 co-simulation model (design §8), so a closed loop
 //! scenario → controller ↔ plant runs in any FMI tool.
 //!
 //! No direct feedthrough. After `fmi2DoStep(t, h)` (and before the first step, at the start

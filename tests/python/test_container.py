@@ -1,7 +1,7 @@
 """QuadrotorLoop.fmu (python/quadfmu/container.py): scenario → controller ↔ plant as one
 fmucontainer FMU, stepped by fmpy.
 
-* the description is derived from the three modelDescriptions (the wiring of SPEC §8);
+* the description is derived from the three modelDescriptions (the wiring of design §8);
 * fmpy's validation finds nothing; two builds are byte-identical;
 * the container follows fmucontainer's sequential schedule exactly (bit for bit against the three
   FMUs driven by that schedule: per FMU in the configured order, set inputs, fmi2DoStep, read

@@ -1,5 +1,5 @@
 """The FMUs under a second master: libcosim (through libcosimpy), a Jacobi master that reads
-every output before stepping (so the loop gets one step of delay, SPEC §6). The controller and
+every output before stepping (so the loop gets one step of delay, design §6). The controller and
 plant are connected by name, the reference is a set of start values (a step to (1, 0.5, 2),
 ψ = 1 rad), and after 10 s the plant must sit on it."""
 

@@ -32,3 +32,58 @@ def test_changelog_has_unreleased_and_the_current_version():
     assert headings[0] == "[Unreleased]"
     assert any(re.fullmatch(rf"\[{re.escape(_workspace()['version'])}\] - \d{{4}}-\d{{2}}-\d{{2}}", h)
                for h in headings), headings
+
+
+# Spelled in pieces so that this file does not match itself.
+_FORBIDDEN = re.compile("|".join([
+    r"\b" + "SP" + r'EC\b(?!")',           # the project's spec, outside the repository
+    "shared" + "/seed",                    # the paper's copy, outside the repository
+    "seed" + " paper",
+]))
+_DESIGN_REF = re.compile(r"[Dd]esign(?:\.md)? §(\d+)((?:–§\d+)?)")
+
+
+def _tracked_texts():
+    import subprocess
+
+    r = subprocess.run(["git", "-C", str(ROOT), "ls-files", "-z"], capture_output=True)
+    if r.returncode != 0:
+        import pytest
+
+        pytest.skip("not a git checkout")
+    for name in r.stdout.decode().split("\0"):
+        path = ROOT / name
+        if not name or not path.is_file():
+            continue
+        try:
+            yield name, path.read_text()
+        except UnicodeDecodeError:
+            continue  # binary
+
+
+def _design_sections() -> set[int]:
+    text = (ROOT / "docs" / "design.md").read_text()
+    return {int(n) for n in re.findall(r"^## (\d+)\. ", text, re.M)}
+
+
+def test_no_reference_to_documents_outside_the_repository():
+    hits = [f"{name}:{i}: {line.strip()[:100]}"
+            for name, text in _tracked_texts()
+            for i, line in enumerate(text.splitlines(), 1) if _FORBIDDEN.search(line)]
+    assert not hits, "cite docs/design.md (design §N) instead:\n" + "\n".join(hits)
+
+
+def test_design_sections_are_numbered_and_every_reference_exists():
+    sections = _design_sections()
+    assert sections == set(range(1, 11)), sections
+    refs = []
+    for name, text in _tracked_texts():
+        for m in _DESIGN_REF.finditer(text):
+            numbers = [int(m.group(1))] + [int(n) for n in re.findall(r"\d+", m.group(2))]
+            refs += [(name, n) for n in numbers]
+    assert len(refs) > 50, "the references' pattern no longer matches"
+    missing = [(name, n) for name, n in refs if n not in sections]
+    assert not missing, f"references to sections docs/design.md does not have: {missing}"
+    # Inside the design document, every "§N" is one of its sections.
+    own = {int(n) for n in re.findall(r"§(\d+)", (ROOT / "docs" / "design.md").read_text())}
+    assert own <= sections, own - sections

@@ -1,4 +1,4 @@
-"""The SPEC §9 tuner (``python -m quadfmu tune``): tiny budgets and short horizons only.
+"""The design §9 tuner (``python -m quadfmu tune``): tiny budgets and short horizons only.
 
 Needs target/fmu/QuadrotorLoop.fmu (``./build-fmu``).
 """

@@ -1,4 +1,4 @@
-"""Vehicle presets (SPEC §10), the rotor-speed closed loop on each, and the Monte Carlo."""
+"""Vehicle presets (design §10), the rotor-speed closed loop on each, and the Monte Carlo."""
 
 from __future__ import annotations
 
@@ -175,7 +175,7 @@ VEHICLE_SETS = sorted((ROOT / "tuning").glob("*/*.json"))
 @pytest.mark.parametrize("path", VEHICLE_SETS, ids=[f"{p.parent.name}/{p.stem}" for p in VEHICLE_SETS])
 @pytest.mark.parametrize("scenario", ["paper", "figure8"])
 def test_tuned_sets_fly_their_vehicle_within_five_centimetres(path, scenario, fmu_dir, tables):
-    """SPEC §10 / issue goal: on its vehicle, in rotor-speed mode, each tuned set flies the helix
+    """design §10 / issue goal: on its vehicle, in rotor-speed mode, each tuned set flies the helix
     and the figure-eight with RMS error <= 5 cm per axis over [10 s, stop) and its rotors inside
     their speed range."""
     from quadfmu.gains import load_gains

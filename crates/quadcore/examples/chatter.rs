@@ -1,4 +1,4 @@
-//! SPEC §9 torque chatter (mean over t_k ∈ [3, 40) of Σ|Δτ| between consecutive 1 ms steps) and
+//! design §9 torque chatter (mean over t_k ∈ [3, 40) of Σ|Δτ| between consecutive 1 ms steps) and
 //! tracking of a few controller variants on the paper scenario.
 //! `cargo run --release -p quadcore --features std --example chatter`
 use quadcore::sim::{run_paper, RunOptions};

@@ -1,4 +1,4 @@
-//! The four-channel controller: X→θ and Y→φ cascades, altitude, yaw (SPEC §3).
+//! The four-channel controller: X→θ and Y→φ cascades, altitude, yaw (design §3).
 //!
 //! Per channel `c ∈ {x, y, z, φ, θ, ψ}`: a cascaded TD gives the smoothed reference `v1`, its rate
 //! `v2` and acceleration `v4`; a linear ESO estimates the channel's position, rate and lumped
@@ -125,7 +125,7 @@ pub struct Limits {
     pub torque_max: [f64; 3],
 }
 
-/// Controller parameters. Defaults: paper Table 2 with SPEC's corrections; see
+/// Controller parameters. Defaults: paper Table 2 with design §3's corrections; see
 /// [`ControllerParams::default`] for each choice the paper leaves open.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ControllerParams {
@@ -138,7 +138,7 @@ pub struct ControllerParams {
     /// steady state). Default on.
     pub gravity_ff: bool,
     /// Invert the virtual force at the measured yaw ψ instead of the smoothed reference ψd
-    /// (SPEC §3, the default). With ψd, a yaw error turns the thrust direction away from the
+    /// (design §3, the default). With ψd, a yaw error turns the thrust direction away from the
     /// one the position laws asked for — by the whole error when the allocation has cut yaw
     /// (last priority) during a saturated manoeuvre; with the measured ψ the inversion is exact
     /// for the heading the vehicle has.
@@ -276,7 +276,7 @@ impl Default for ControllerParams {
 }
 
 impl ControllerParams {
-    /// Check every rule of SPEC §3; the error names the parameter (`theta.p`, `limits.tilt_max`…).
+    /// Check every rule of design §3; the error names the parameter (`theta.p`, `limits.tilt_max`…).
     pub fn validate(&self) -> Result<(), ParamError> {
         for c in Channel::ALL {
             self.channels[c as usize]

@@ -1,4 +1,4 @@
-//! Linear extended state observer (ESO) with bandwidth parameterisation (SPEC §3).
+//! Linear extended state observer (ESO) with bandwidth parameterisation (design §3).
 //!
 //! Plant model `η̈ = b0·u + D`, states `ẑ1 ≈ η`, `ẑ2 ≈ η̇`, `ẑ3 ≈ D`. Continuous form, with
 //! `ε = y − ẑ1`: `ẑ1′ = ẑ2 + 3ωo·ε`, `ẑ2′ = ẑ3 + b0·u + 3ωo²·ε`, `ẑ3′ = ωo³·ε` (all three

@@ -6,7 +6,7 @@
 //! corrected X mixer ([`mixer`]); the paper's benchmark scenario ([`scenario`]); and, with the
 //! `std` feature, a pure-Rust closed-loop runner ([`sim`]).
 //!
-//! Conventions (SPEC §1): z up, ZYX Euler angles, errors `e = reference − measurement`,
+//! Conventions (design §1, docs/design.md): z up, ZYX Euler angles, errors `e = reference − measurement`,
 //! `sign(0) = 0`, SI units. The crate is `no_std` so that the code that runs in the FMU can fly on
 //! a flight board (`make embedded` builds it for `thumbv7em-none-eabihf`).
 #![cfg_attr(not(any(feature = "std", test)), no_std)]

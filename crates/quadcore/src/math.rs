@@ -1,4 +1,4 @@
-//! Scalar helpers with the conventions of SPEC §1.
+//! Scalar helpers with the conventions of design §1.
 
 /// `sign(x)`: −1, 0 or +1, with **`sign(0) = 0`** (unlike `f64::signum`, which gives 1).
 #[inline]

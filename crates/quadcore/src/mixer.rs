@@ -1,4 +1,4 @@
-//! The X-configuration mixer, corrected (SPEC §2).
+//! The X-configuration mixer, corrected (design §2).
 //!
 //! Rotors: 1 front-right (+l/√2, −l/√2), 2 rear-right, 3 rear-left, 4 front-left; 1 and 3 spin
 //! one way, 2 and 4 the other. With `w_i = ϖ_i²`:

@@ -1,4 +1,4 @@
-//! The paper's Newton–Euler quadrotor model, z up (SPEC §2), integrated by fixed-sub-step RK4.
+//! The paper's Newton–Euler quadrotor model, z up (design §2), integrated by fixed-sub-step RK4.
 //!
 //! ```text
 //! ẍ = (cφ sθ cψ + sφ sψ)·f/m − k1/m·ẋ + d1

@@ -1,7 +1,7 @@
-//! The paper's benchmark scenario (SPEC §4): helix reference, disturbance profiles, start at rest
+//! The paper's benchmark scenario (design §4): helix reference, disturbance profiles, start at rest
 //! at the origin, horizon 0–40 s; the other named scenarios of the Python package ([`Scenario`]:
 //! hover, step, figure-eight, gusts) and the online metrics a scenario FMU accumulates
-//! ([`OnlineMetrics`], SPEC §8–§9).
+//! ([`OnlineMetrics`], design §8–§9).
 //!
 //! These profiles are the only implementation: the scenario FMU (`QuadrotorScenario`) serves
 //! them to any FMI master (the Python package's loop included) and `quadsim` calls them
@@ -192,7 +192,7 @@ pub fn gusts_disturbance(t: f64) -> [f64; 6] {
 /// is the scenario FMU's `scenario` parameter, [`Scenario::name`] the Python package's name.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Scenario {
-    /// 1 — SPEC §4: the helix with the paper's disturbances, 40 s.
+    /// 1 — design §4: the helix with the paper's disturbances, 40 s.
     #[default]
     Paper,
     /// 2 — hover at `(0, 0, 1)`, `ψ = 0`, no disturbance, 10 s.
@@ -281,7 +281,7 @@ pub fn tilt(phi: f64, theta: f64) -> f64 {
     libm::acos((libm::cos(phi) * libm::cos(theta)).clamp(-1.0, 1.0))
 }
 
-/// Start of the chatter window of SPEC §9, s.
+/// Start of the chatter window of design §9, s.
 pub const CHATTER_START: f64 = 3.0;
 /// Start of the RMS window (the transient excluded), s.
 pub const RMS_START: f64 = 10.0;
@@ -305,11 +305,11 @@ impl Default for MetricWindows {
 }
 
 /// Tracking and control metrics accumulated one sample at a time (no allocation), from the
-/// values held over each step `[t_k, t_k + h)`; e = reference − pose (SPEC §1).
+/// values held over each step `[t_k, t_k + h)`; e = reference − pose (design §1).
 ///
-/// * `ise[i] = Σ_k e_{k,i}²·h_k` (rectangle rule, SPEC §4);
+/// * `ise[i] = Σ_k e_{k,i}²·h_k` (rectangle rule, design §4);
 /// * chatter = mean over the samples `k ≥ 1` with `t_k ≥ chatter_start` of
-///   `|τx_k − τx_{k−1}| + |τy_k − τy_{k−1}| + |τz_k − τz_{k−1}|` (SPEC §9), 0 without any;
+///   `|τx_k − τx_{k−1}| + |τy_k − τy_{k−1}| + |τz_k − τz_{k−1}|` (design §9), 0 without any;
 /// * `peak_tilt = max_k acos(clamp(cos φ_k·cos θ_k, −1, 1))` (rad);
 /// * `max_error = max_k max_i |e_{k,i}|`;
 /// * `rms[i] = sqrt(mean e_{k,i}²)` over the samples with `t_k ≥ rms_start`, 0 without any;

@@ -1,5 +1,5 @@
 //! Pure-Rust closed loop: controller + plant at a fixed communication step, in the ordering an
-//! FMI master that respects dependencies uses (SPEC §6): at `t_k = k·h` read the plant's outputs,
+//! FMI master that respects dependencies uses (design §6): at `t_k = k·h` read the plant's outputs,
 //! compute the controller's command from the reference and those outputs, hold the command and
 //! the disturbance `d(t_k)` over `[t_k, t_k + h)`, step the plant, then step the controller.
 
@@ -62,7 +62,7 @@ impl RunResult {
         acc.map(|a| (a / n.max(1) as f64).sqrt())
     }
 
-    /// SPEC §9 torque chatter: the mean over samples with `t ≥ t0` (after the first of them) of
+    /// design §9 torque chatter: the mean over samples with `t ≥ t0` (after the first of them) of
     /// `|Δτx| + |Δτy| + |Δτz|` between consecutive samples, N·m per step.
     pub fn chatter(&self, t0: f64) -> f64 {
         let late: Vec<_> = self.samples.iter().filter(|s| s.t >= t0).collect();

@@ -1,4 +1,4 @@
-//! Han's tracking differentiator (TD) with the canonical discrete `fhan` (SPEC §3).
+//! Han's tracking differentiator (TD) with the canonical discrete `fhan` (design §3).
 
 use crate::error::{positive, ParamError};
 use crate::math::sign;

@@ -1,4 +1,4 @@
-//! Non-singular fast terminal sliding-mode law, in the corrected form of SPEC §3.
+//! Non-singular fast terminal sliding-mode law, in the corrected form of design §3.
 //!
 //! Surface `S = e + α·sig(e, m/n) + β·sig(ė, p/q)`. With the error dynamics
 //! `ë = r̈ − (b0·u + D)`, the law
@@ -36,7 +36,7 @@ pub struct TsmParams {
 }
 
 impl TsmParams {
-    /// Check the constraints of SPEC §3.
+    /// Check the constraints of design §3.
     pub fn validate(&self) -> Result<(), ParamError> {
         positive("alpha", self.alpha)?;
         positive("beta", self.beta)?;

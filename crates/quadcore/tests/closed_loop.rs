@@ -1,4 +1,4 @@
-//! Closed loop, pure Rust, 1 ms, the paper scenario (SPEC §4).
+//! Closed loop, pure Rust, 1 ms, the paper scenario (design §4).
 
 use quadcore::sim::{run_paper, RunOptions, RunResult};
 use quadcore::{ControllerKind, ControllerParams, PlantParams};
@@ -81,7 +81,7 @@ fn cgnftsmc_never_reads_the_velocity_measurements() {
     assert_ne!(c.samples[1000].plant, d.samples[1000].plant);
 }
 
-/// The shipped defaults meet SPEC §9's chatter bound (0.02 N·m per step) for all four laws; with
+/// The shipped defaults meet design §9's chatter bound (0.02 N·m per step) for all four laws; with
 /// the old 5 ms attitude TDs every law had ±25 N·m bursts (≈ 0.1), which this would catch.
 #[test]
 fn defaults_do_not_chatter() {
