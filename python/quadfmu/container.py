@@ -70,7 +70,7 @@ import uuid
 import xml.etree.ElementTree as ET
 import zipfile
 from collections import defaultdict
-from ctypes import c_double, c_uint
+from ctypes import c_double, c_int, c_uint
 from difflib import get_close_matches
 from pathlib import Path
 from typing import Any, Iterable, Mapping, Sequence
@@ -289,7 +289,8 @@ class LoopEvaluator:
     own process), so a Dask worker can receive one or build its own.
     """
 
-    def __init__(self, path: Path | str | None = None, communication_step: float | None = None) -> None:
+    def __init__(self, path: Path | str | None = None, communication_step: float | None = None,
+                 extracted: str | Path | None = None) -> None:
         self.path = Path(path or default_fmu_dir() / f"{LOOP_FMU}.fmu")
         if not self.path.is_file():
             raise FileNotFoundError(f"container FMU not found: {self.path} (run ./build-fmu)")
@@ -305,6 +306,9 @@ class LoopEvaluator:
             if v.causality == "output" and v.name.partition(".")[0] not in self._ids
         )
         self._unzip_dir: str | None = None
+        #: An extraction of this FMU owned by someone else (another evaluator of a
+        #: :class:`quadfmu.sweep.CaseBatch`): used as is, never removed here.
+        self._shared_dir: str | None = None if extracted is None else str(extracted)
         self._slave: FMU2Slave | None = None
         self._stops: dict[int, float] = {}
         self._log = LogCollector(maxlen=50)
@@ -320,8 +324,8 @@ class LoopEvaluator:
         self.__init__(state["path"], state["communication_step"])
 
     def close(self) -> None:
-        """Free the kept instance and remove the extracted files (a later evaluation extracts
-        and instantiates again)."""
+        """Free the kept instance and remove the extracted files, unless shared (a later
+        evaluation extracts and instantiates again)."""
         self._free()
         if self._unzip_dir is not None:
             shutil.rmtree(self._unzip_dir, ignore_errors=True)
@@ -402,6 +406,8 @@ class LoopEvaluator:
 
     # ---------------------------------------------------------------- running
     def _extract(self) -> str:
+        if self._shared_dir is not None:
+            return self._shared_dir
         if self._unzip_dir is None:
             self._unzip_dir = tempfile.mkdtemp(prefix="quadfmu-loop-")
             fmpy.extract(str(self.path), unzipdir=self._unzip_dir)
@@ -423,21 +429,33 @@ class LoopEvaluator:
         scenario's metric outputs (:data:`METRICS` and ``peak_thrust``). Raises ParameterError
         for an unknown name or a bad value type, FmuError (with the embedded FMU's own message)
         when an FMU refuses a value or fails.
+
+        The same as ``self.prepare(scenario, stop).run(params)``; a caller that runs one case
+        many times (the tuner) keeps the :class:`PreparedCase`, which resolves the names once.
         """
-        _, code = _scenario(scenario)
-        stop = float(stop if stop is not None else self.stop_time(code))
-        n_steps = number_of_steps(stop, INNER_STEP)
-        settings = [(self.resolve("scenario.scenario"), code),
-                    (self.resolve("scenario.rms_start"), rms_start(stop))]
-        settings += [(self.resolve(k), v) for k, v in (params or {}).items()]
-        typed = [(var, coerce_value(var, value)) for var, value in settings]
-        slave = self._instance()
+        return self.prepare(scenario, stop).run(params)
+
+    def prepare(self, scenario: str | int = "paper", stop: float | None = None,
+                base: Iterable[tuple[str, Any]] | Mapping[str, Any] = ()) -> "PreparedCase":
+        """One case on this evaluator's instance: ``scenario`` over ``[0, stop)`` with the
+        fixed assignments ``base`` (a vehicle preset, a scaled mass, noise settings), each
+        run's own parameters set on top (see :class:`PreparedCase`). Unknown names and bad
+        values in ``base`` raise ParameterError here."""
+        return PreparedCase(self, scenario, stop, base)
+
+    def extract(self) -> str:
+        """The folder this FMU is extracted into (extracting it at the first call)."""
+        return self._extract()
+
+    def _setup(self, slave: FMU2Slave, groups: Sequence["_Group"], n_steps: int) -> dict[str, float]:
+        """One run on ``slave`` (just reset or instantiated): setup, the grouped sets (one
+        fmi2Set<Type> call per type), initialisation, ``n_steps`` inner steps, the metrics."""
         function = "fmi2SetupExperiment"
         try:
             slave.setupExperiment(startTime=0.0)
-            for var, value in typed:
-                function = f"set {var.name} = {value!r}"
-                _set(slave, var, value)
+            for group in groups:
+                function = group.label
+                group.set(slave)
             function = "fmi2EnterInitializationMode"
             slave.enterInitializationMode()
             function = "fmi2ExitInitializationMode"
@@ -542,6 +560,116 @@ class LoopEvaluator:
             k += m
 
 
+_C_TYPES = {"Real": c_double, "Integer": c_int, "Enumeration": c_int, "Boolean": c_int}
+#: Order of the grouped sets: integers (the law, the exponents) before reals, as FMI allows
+#: any order before initialisation and every check across values runs at initialisation.
+_TYPE_ORDER = ("Integer", "Enumeration", "Real", "Boolean", "String")
+
+
+class _Group:
+    """The variables of one type set in one call: their value references and a value buffer
+    (the fixed values written once, the run's own ones at each run)."""
+
+    def __init__(self, type_: str, variables: Sequence[Variable], values: Sequence[Any]) -> None:
+        self.type = type_
+        self.names = tuple(v.name for v in variables)
+        n = len(variables)
+        self.n = n
+        self.vrs = (c_uint * n)(*(v.vr for v in variables))
+        if type_ == "String":
+            self.values: Any = list(values)
+        else:
+            self.values = (_C_TYPES[type_] * n)(*values)
+        what = {"Enumeration": "Integer"}.get(type_, type_)
+        self.label = (f"set {self.names[0]} = {values[0]!r}" if n == 1
+                      else f"fmi2Set{what} ({n} values: {', '.join(self.names[:3])}, ...)")
+        self._setter = f"fmi2Set{what}"
+
+    def set(self, slave: FMU2Slave) -> None:
+        if self.type == "String":
+            slave.setString(list(self.vrs), self.values)
+            return
+        getattr(slave, self._setter)(slave.component, self.vrs, self.n, self.values)
+
+
+class PreparedCase:
+    """One case (scenario, horizon, fixed assignments) of a :class:`LoopEvaluator`, ready to be
+    run again and again with other parameters (the tuner's candidates).
+
+    Made once: the scenario code, the number of steps, every name resolved to its value
+    reference and every fixed value converted. Per set of parameter names (a tuner's candidates
+    all have the same), the layout is made once too: the value references of each type in one
+    array, the fixed values in place. A run then only converts its own values into that buffer
+    and sets each type in one ``fmi2Set<Type>`` call, on the evaluator's instance after
+    ``fmi2Reset``. A run's parameter overrides a fixed assignment of the same variable; the
+    result is the one of :meth:`LoopEvaluator.evaluate` with the assignments merged (tested).
+    """
+
+    def __init__(self, evaluator: LoopEvaluator, scenario: str | int, stop: float | None,
+                 base: Iterable[tuple[str, Any]] | Mapping[str, Any]) -> None:
+        self.evaluator = evaluator
+        self.scenario, self.code = _scenario(scenario)
+        self.stop = float(stop if stop is not None else evaluator.stop_time(self.code))
+        if not (self.stop >= 0 and math.isfinite(self.stop)):
+            raise ParameterError(f"stop time must be finite and >= 0, got {self.stop}")
+        self.n_steps = number_of_steps(self.stop, INNER_STEP)
+        items = list(base.items()) if isinstance(base, Mapping) else list(base)
+        settings = [("scenario.scenario", self.code), ("scenario.rms_start", rms_start(self.stop))]
+        #: container variable name -> (Variable, converted value), in the order first set.
+        self._fixed: dict[str, tuple[Variable, Any]] = {}
+        for name, value in settings + items:
+            var = evaluator.resolve(name)
+            self._fixed[var.name] = (var, coerce_value(var, value))
+        self._layouts: dict[tuple[str, ...], tuple[list[_Group], list[tuple[Any, int, Variable]]]] = {}
+
+    def _layout(self, names: tuple[str, ...]):
+        """(groups, slots) for a run setting ``names``: slot = (values buffer, index, variable)
+        for each name, in order."""
+        layout = self._layouts.get(names)
+        if layout is not None:
+            return layout
+        own = [self.evaluator.resolve(n) for n in names]
+        merged: dict[str, tuple[Variable, Any]] = dict(self._fixed)
+        for var in own:  # over a fixed value: the run's wins (its slot below); twice: the last
+            merged[var.name] = (var, merged.get(var.name, (var, _PLACEHOLDER[var.type]))[1])
+        by_type: dict[str, list[tuple[Variable, Any]]] = defaultdict(list)
+        for var, value in merged.values():
+            by_type[var.type].append((var, value))
+        groups, where = [], {}
+        for type_ in _TYPE_ORDER:
+            entries = by_type.get(type_)
+            if not entries:
+                continue
+            group = _Group(type_, [v for v, _ in entries], [x for _, x in entries])
+            groups.append(group)
+            for i, (var, _) in enumerate(entries):
+                where[var.name] = (group, i)
+        slots = []
+        for var in own:
+            group, i = where[var.name]
+            slots.append((group, i, var))
+        layout = (groups, slots)
+        if len(self._layouts) < 16:  # a tuner has one key set; a caller with many keeps a few
+            self._layouts[names] = layout
+        return layout
+
+    def run(self, params: Mapping[str, Any] | None = None) -> dict[str, float]:
+        """The case's metrics with ``params`` set on top of the fixed assignments (see
+        :meth:`LoopEvaluator.evaluate` for the errors)."""
+        params = params or {}
+        groups, slots = self._layout(tuple(params))
+        for (group, i, var), value in zip(slots, params.values()):
+            group.values[i] = coerce_value(var, value)
+        for group in groups:  # the labels name the value of a single set, as one set did
+            if group.n == 1:
+                group.label = f"set {group.names[0]} = {group.values[0]!r}"
+        evaluator = self.evaluator
+        return evaluator._setup(evaluator._instance(), groups, self.n_steps)
+
+
+_PLACEHOLDER = {"Real": 0.0, "Integer": 0, "Enumeration": 0, "Boolean": 0, "String": ""}
+
+
 def _scenario(scenario: str | int) -> tuple[str, int]:
     """(quadfmu scenario name, QuadrotorScenario code)."""
     if isinstance(scenario, str):
@@ -553,18 +681,6 @@ def _scenario(scenario: str | int) -> tuple[str, int]:
         raise ParameterError(f"unknown scenario code {scenario!r}; known: "
                              + ", ".join(f"{c} ({n})" for c, n in names.items()))
     return names[scenario], int(scenario)
-
-
-def _set(slave: FMU2Slave, var: Variable, value: Any) -> None:
-    """Set one container variable with the setter of its type."""
-    if var.type == "Real":
-        slave.setReal([var.vr], [value])
-    elif var.type in ("Integer", "Enumeration"):
-        slave.setInteger([var.vr], [value])
-    elif var.type == "Boolean":
-        slave.setBoolean([var.vr], [value])
-    else:
-        slave.setString([var.vr], [value])
 
 
 # --------------------------------------------------------------------------- CLI
