@@ -1,10 +1,25 @@
 """Evaluations on Dask: a LocalCluster with one single-threaded worker process per core, or an
 existing cluster (``--scheduler ADDRESS``), which is how a sweep goes past one machine.
 
-Each worker builds its evaluator once, from an :class:`EvaluatorSpec` that carries the FMU's bytes
-(so remote workers need no shared file system), through a Dask worker plugin. Tasks are retried
-on another worker if theirs dies; a result reaches the caller only when complete, so a killed
-worker loses nothing from the log.
+Each worker builds its evaluator once, from a spec that carries the FMU's bytes (so remote workers
+need no shared file system), through a Dask worker plugin. Tasks are retried on another worker if
+theirs dies; a result reaches the caller only when complete, so a killed worker loses nothing
+from the log.
+
+One task evaluates one candidate over a batch of cases (:class:`CaseBatchSpec`: e.g. two
+scenarios × three vehicles, each with its noise seed). The worker holds one container instance
+per case, each case prepared once (names resolved, fixed values converted, see
+:class:`quadfmu.container.PreparedCase`); a task resets each instance (``fmi2Reset``), sets the
+candidate on top of the case's fixed assignments, runs it and returns the per-case metrics, so
+the per-task overhead is paid once per candidate, not once per case. A case that fails is
+reported in its own entry; the others still run. :class:`EvaluatorSpec` (one scenario, one
+horizon: the protocol-1 tuner) is a batch of one case.
+
+The outcome of one task (``runner.map`` yields ``(index, outcome)``)::
+
+    {"cases": [{"case": name, "metrics": {metric: value} | None, "error": message | None}, ...]}
+
+in the order of the spec's cases.
 """
 
 from __future__ import annotations
@@ -14,7 +29,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable, Iterable, Mapping, Sequence
 
-from .errors import QuadFmuError
+from .errors import ParameterError, QuadFmuError
 
 PLUGIN_NAME = "quadfmu-evaluator"
 #: How long joining an existing scheduler may take before it is reported unreachable.
@@ -26,9 +41,123 @@ class SweepError(QuadFmuError):
 
 
 @dataclass(frozen=True)
+class Case:
+    """One closed-loop case of a batch.
+
+    ``name`` is unique within the batch; ``scenario`` a QuadrotorScenario name or code; ``stop``
+    the horizon (None: the scenario's own); ``base`` the fixed assignments of the case, set
+    before each candidate's own (which override them): a vehicle preset
+    (:meth:`quadfmu.vehicles.Vehicle.assignments`), scaled plant mass and inertias
+    (``plant.m``, ``plant.Ix`` ...; the controller keeps its nominal values), the pose-noise
+    parameters and seed of the loop FMU. Names as :meth:`quadfmu.container.LoopEvaluator.resolve`
+    takes them."""
+
+    name: str
+    scenario: str | int = "paper"
+    stop: float | None = None
+    base: tuple[tuple[str, Any], ...] = ()
+
+
+def _tuple_base(base: Iterable[tuple[str, Any]] | Mapping[str, Any]) -> tuple[tuple[str, Any], ...]:
+    return tuple(base.items()) if isinstance(base, Mapping) else tuple(tuple(b) for b in base)
+
+
+@dataclass(frozen=True)
+class CaseBatchSpec:
+    """Everything a worker needs to evaluate a candidate over a batch of cases: the loop FMU's
+    bytes and the cases."""
+
+    fmu_name: str
+    fmu_bytes: bytes
+    cases: tuple[Case, ...]
+
+    def __post_init__(self) -> None:
+        if not self.cases:
+            raise SweepError("a case batch needs at least one case")
+        names = [c.name for c in self.cases]
+        dup = sorted({n for n in names if names.count(n) > 1})
+        if dup:
+            raise SweepError(f"case names must be unique in a batch; repeated: {', '.join(dup)}")
+
+    @classmethod
+    def from_path(cls, path: Path, cases: Sequence[Case], check: bool = True) -> "CaseBatchSpec":
+        """The spec of the loop FMU at ``path``. ``check``: prepare every case here, so an
+        unknown name or a bad value in a case is a ParameterError naming the case now, not a
+        failure of every task on the workers."""
+        try:
+            data = Path(path).read_bytes()
+        except OSError as err:
+            raise SweepError(f"cannot read {path}: {err.strerror}") from None
+        spec = cls(Path(path).name, data,
+                   tuple(Case(c.name, c.scenario, c.stop, _tuple_base(c.base)) for c in cases))
+        if check:
+            spec.check(Path(path))
+        return spec
+
+    def check(self, path: Path) -> None:
+        """Prepare each case on the FMU at ``path`` (names, types, scenario), nothing run."""
+        from .container import LoopEvaluator
+
+        with LoopEvaluator(path) as evaluator:
+            for case in self.cases:
+                try:
+                    evaluator.prepare(case.scenario, case.stop, case.base)
+                except ParameterError as err:
+                    raise ParameterError(f"case {case.name!r}: {err}") from None
+                except QuadFmuError as err:
+                    raise QuadFmuError(f"case {case.name!r}: {err}") from None
+
+    def build(self, directory: Path) -> "CaseBatch":
+        """The batch evaluator, with the FMU written into ``directory``."""
+        path = Path(directory) / self.fmu_name
+        path.write_bytes(self.fmu_bytes)
+        return CaseBatch(path, self.cases)
+
+
+class CaseBatch:
+    """One container instance per case over one extraction of the loop FMU (extracted once,
+    each instance instantiated at its first run and reset before every later one)."""
+
+    def __init__(self, path: Path, cases: Sequence[Case]) -> None:
+        from .container import LoopEvaluator
+
+        self.cases = tuple(cases)
+        first = LoopEvaluator(path)
+        self._evaluators = [first]
+        try:
+            shared = first.extract()
+            self._evaluators += [LoopEvaluator(path, extracted=shared) for _ in self.cases[1:]]
+            self._prepared = [ev.prepare(c.scenario, c.stop, c.base)
+                              for ev, c in zip(self._evaluators, self.cases)]
+        except BaseException:
+            self.close()
+            raise
+
+    def run(self, assignments: Mapping[str, Any]) -> dict[str, Any]:
+        """Every case with the candidate ``assignments``: ``{"cases": [{"case", "metrics",
+        "error"}, ...]}``. A failure an FMU reports (or a name or value it cannot take) is that
+        case's ``error``; the other cases still run."""
+        out = []
+        for case, prepared in zip(self.cases, self._prepared):
+            try:
+                out.append({"case": case.name, "metrics": prepared.run(assignments), "error": None})
+            except QuadFmuError as err:
+                out.append({"case": case.name, "metrics": None, "error": str(err)})
+        return {"cases": out}
+
+    def __call__(self, assignments: Mapping[str, Any]) -> dict[str, dict[str, float]]:
+        """{case name: metrics}, raising the first case's error."""
+        return {c.name: p.run(assignments) for c, p in zip(self.cases, self._prepared)}
+
+    def close(self) -> None:
+        for ev in reversed(self._evaluators):  # the first owns the extraction: last
+            ev.close()
+
+
+@dataclass(frozen=True)
 class EvaluatorSpec:
-    """Everything a worker needs to build the closed-loop evaluator: the loop FMU's bytes and the
-    scenario settings."""
+    """One scenario, one horizon, fixed assignments: the protocol-1 tuner's evaluation, a
+    :class:`CaseBatchSpec` of one case (named after the scenario)."""
 
     fmu_name: str
     fmu_bytes: bytes
@@ -44,22 +173,30 @@ class EvaluatorSpec:
             data = Path(path).read_bytes()
         except OSError as err:
             raise SweepError(f"cannot read {path}: {err.strerror}") from None
-        return cls(Path(path).name, data, scenario, stop, tuple(base))
+        return cls(Path(path).name, data, scenario, stop, _tuple_base(base))
 
-    def build(self, directory: Path) -> Callable[[Mapping[str, Any]], Mapping[str, Any]]:
-        """The evaluator, with the FMU written into ``directory``."""
-        from .container import LoopEvaluator
+    def batch(self) -> CaseBatchSpec:
+        """The same evaluation as a batch of one case."""
+        from .container import _scenario
 
-        path = Path(directory) / self.fmu_name
-        path.write_bytes(self.fmu_bytes)
-        evaluator = LoopEvaluator(path)
-        scenario, stop, base = self.scenario, self.stop, dict(self.base)
+        name, _ = _scenario(self.scenario)
+        return CaseBatchSpec(self.fmu_name, self.fmu_bytes,
+                             (Case(name, self.scenario, self.stop, self.base),))
 
-        def evaluate(assignments: Mapping[str, Any]) -> Mapping[str, Any]:
-            return evaluator.evaluate({**base, **assignments}, scenario=scenario, stop=stop)
+    def build(self, directory: Path) -> CaseBatch:
+        """The evaluator (a batch of one case), with the FMU written into ``directory``."""
+        return self.batch().build(directory)
 
-        evaluate.close = evaluator.close  # type: ignore[attr-defined]
-        return evaluate
+
+def outcome(evaluate: Any, assignments: Mapping[str, Any]) -> dict[str, Any]:
+    """What a task returns: a batch's per-case outcome, or (an evaluator of another kind, e.g.
+    the Monte Carlo's) ``{"metrics", "error"}`` with a reported failure caught."""
+    run = getattr(evaluate, "run", None)
+    if run is not None:
+        return run(assignments)
+    from .tune import _safe
+
+    return _safe(evaluate, assignments)
 
 
 def _plugin_base():
@@ -73,7 +210,7 @@ class _EvaluatorPlugin(_plugin_base()):
 
     name = PLUGIN_NAME
 
-    def __init__(self, spec: EvaluatorSpec) -> None:
+    def __init__(self, spec: Any) -> None:
         self.spec = spec
         self.evaluate = None
         self._dir = None
@@ -91,19 +228,18 @@ class _EvaluatorPlugin(_plugin_base()):
 
 
 def _evaluate_on_worker(assignments: Mapping[str, Any]) -> dict[str, Any]:
-    """The task run on a worker: one evaluation with that worker's evaluator."""
+    """The task run on a worker: one candidate (over all the batch's cases) with that worker's
+    evaluator."""
     from distributed import get_worker
 
-    from .tune import _safe
-
     plugin = get_worker().plugins[PLUGIN_NAME]
-    return _safe(plugin.evaluate, assignments)
+    return outcome(plugin.evaluate, assignments)
 
 
 class DaskRunner:
     """Maps evaluations onto a Dask cluster; yields ``(index, outcome)`` as they complete."""
 
-    def __init__(self, spec: EvaluatorSpec, workers: int, scheduler: str | None = None,
+    def __init__(self, spec: Any, workers: int, scheduler: str | None = None,
                  retries: int = 2) -> None:
         import logging
 
@@ -150,16 +286,14 @@ class DaskRunner:
 class SerialRunner:
     """The same evaluations in this process, one after the other (``--workers 0``)."""
 
-    def __init__(self, spec: EvaluatorSpec) -> None:
+    def __init__(self, spec: Any) -> None:
         self._dir = tempfile.TemporaryDirectory(prefix="quadfmu-serial-")
         self.evaluate = spec.build(Path(self._dir.name))
         self.description = "serial, in process"
 
     def map(self, points: Sequence[Mapping[str, Any]]) -> Iterable[tuple[int, dict[str, Any]]]:
-        from .tune import _safe
-
         for i, p in enumerate(points):
-            yield i, _safe(self.evaluate, p)
+            yield i, outcome(self.evaluate, p)
 
     def close(self) -> None:
         close = getattr(self.evaluate, "close", None)
@@ -168,7 +302,7 @@ class SerialRunner:
         self._dir.cleanup()
 
 
-def make_runner(spec: EvaluatorSpec, workers: int, scheduler: str | None):
+def make_runner(spec: Any, workers: int, scheduler: str | None):
     """Serial for ``workers == 0`` without a scheduler, else Dask."""
     if workers == 0 and not scheduler:
         return SerialRunner(spec)

@@ -234,6 +234,16 @@ def _safe(evaluate: Evaluate, assignments: Mapping[str, Any]) -> dict[str, Any]:
         return {"metrics": None, "error": str(err)}
 
 
+def single_case(outcome: Mapping[str, Any]) -> Mapping[str, Any]:
+    """``{"metrics", "error"}`` of a task's outcome: protocol 1 runs a batch of one case."""
+    cases = outcome.get("cases")
+    if cases is None:
+        return outcome
+    if len(cases) != 1:
+        raise TuneError(f"protocol 1 evaluates one case per candidate, the runner gave {len(cases)}")
+    return cases[0]
+
+
 def popsize(n: int) -> int:
     """CMA-ES default population for ``n`` dimensions."""
     return 4 + int(3 * math.log(n))
@@ -327,6 +337,7 @@ def tune(
             todo_points = [space.assignments(points[i]) for i in todo]
             for j, outcome in runner.map(todo_points):
                 i = todo[j]
+                outcome = single_case(outcome)
                 value, feasible = score(outcome["metrics"])
                 rec = {"trial": trials[i].number, "point": points[i], "value": value,
                        "feasible": feasible, "metrics": outcome["metrics"], "error": outcome["error"]}

@@ -21,7 +21,8 @@ from quadfmu.gains import load_gains
 from quadfmu.paths import repo_root
 from quadfmu.sweep import DaskRunner, EvaluatorSpec, SerialRunner
 from quadfmu.tune import (
-    MAX_CHATTER, PQ_RATIOS, EvaluationLog, header, popsize, score, search_space, tune,
+    MAX_CHATTER, PQ_RATIOS, EvaluationLog, header, popsize, score, search_space, single_case,
+    tune,
 )
 
 STOP = 4.0  # s: past chatter_start (3 s), so every constraint is measured
@@ -108,7 +109,7 @@ def test_tiny_tune_on_two_dask_workers_improves_and_equals_serial(spec, starts, 
     budget = 2 * popsize(len(space.dimensions))
     serial = SerialRunner(spec)
     try:
-        j_default, feasible = score(serial.evaluate(space.assignments(space.defaults())))
+        j_default, feasible = score(serial.evaluate(space.assignments(space.defaults()))["paper"])
         assert feasible
         a = _tune(space, serial, budget, 7, tmp_path / "serial.jsonl")
     finally:
@@ -170,7 +171,7 @@ def test_killed_worker_loses_no_evaluation(spec, starts):
     finally:
         runner.close()
     assert sorted(i for i, _ in got) == list(range(12))
-    values = {score(o["metrics"])[0] for _, o in got}
+    values = {score(single_case(o)["metrics"])[0] for _, o in got}
     assert len(values) == 1  # the same point everywhere, the same answer
 
 
