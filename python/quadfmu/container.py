@@ -386,10 +386,14 @@ class LoopEvaluator:
     def _hint(self, name: str) -> str:
         """'did you mean ...' from the parameters' own names, or what the name is if not a parameter."""
         own = sorted({n.partition(".")[2] for n in self.parameter_names()})
-        found = [f"an {causality} of {model}" for model, variables in self._embedded().items()
+        found = [(model, causality) for model, variables in self._embedded().items()
                  for var_name, causality in variables.items() if var_name == name]
+        owners = [model for model, causality in found if causality == "parameter"]
+        if owners:  # a parameter of another FMU than the one named
+            return f"{name!r} is a parameter of {' and '.join(owners)}"
         if found:
-            return f"{name!r} is {' and '.join(found)}, not a parameter"
+            what = [f"an {causality} of {model}" for model, causality in found]
+            return f"{name!r} is {' and '.join(what)}, not a parameter"
         close = get_close_matches(name, own, n=3)
         return f"did you mean {', '.join(close)}?" if close else "see LoopEvaluator.parameter_names()"
 
@@ -610,8 +614,6 @@ class PreparedCase:
         self.evaluator = evaluator
         self.scenario, self.code = _scenario(scenario)
         self.stop = float(stop if stop is not None else evaluator.stop_time(self.code))
-        if not (self.stop >= 0 and math.isfinite(self.stop)):
-            raise ParameterError(f"stop time must be finite and >= 0, got {self.stop}")
         self.n_steps = number_of_steps(self.stop, INNER_STEP)
         items = list(base.items()) if isinstance(base, Mapping) else list(base)
         settings = [("scenario.scenario", self.code), ("scenario.rms_start", rms_start(self.stop))]
