@@ -14,6 +14,12 @@ Sections (``--only`` picks some):
 * ``substeps``: the fmpy loop (ours, peer) against the plant's RK4 sub-step count.
 * ``dask``: the tuner's evaluations per second (``sweep.DaskRunner`` over the container
   evaluator, short horizon) with 1, 2 and 4 workers (the machine has 2 cores).
+* ``tuner``: the tuner's closed-loop throughput in paper-length cases (40 s at 1 ms) per second
+  on 1 and 2 Dask workers, one case per task (protocol 1's granularity) against one candidate
+  per task over protocol 2's six cases (``sweep.CaseBatchSpec``: paper helix and figure-eight x
+  nominal, 0.75x and 1.3x mass and inertias), beside the in-process serial rate (one core, no
+  Dask: the compute bound) and the in-process cost of a case's Python and FMI set-up (reset,
+  sets, initialisation, metrics: a one-step run).
 
 ``--quick`` runs every section on tiny sizes (the smoke test, tests/python/test_bench.py).
 Needs ``target/fmu`` (``./build-fmu``), ``target/bench/fmu/Passthrough.fmu`` (``make bench-fmu``)
@@ -434,7 +440,7 @@ def section_dask(workers: list[int], evaluations: int, stop: float, repeat: int)
             dt = time.perf_counter() - t0
         finally:
             runner.close()
-        bad = [r for _, r in results if r.get("error") is not None]
+        bad = [c for _, r in results for c in r["cases"] if c["error"] is not None]
         return {"total": dt, "rate": len(results) / dt, "failed": len(bad), "startup": startup}
     raw = interleaved({str(w): (lambda w=w: one(w)) for w in workers}, repeat)
     return {"stop": stop, "evaluations_per_batch": evaluations, "repeat": repeat, "points": [
@@ -443,18 +449,99 @@ def section_dask(workers: list[int], evaluations: int, stop: float, repeat: int)
         for w in workers]}
 
 
+def tuner_cases(stop: float) -> list[Any]:
+    """Protocol 2's training cases (without the pose noise, which is not in the loop FMU yet):
+    {paper, figure8} x {nominal, 0.75x, 1.3x plant mass and inertias}, ``stop`` each."""
+    from quadfmu.container import LoopEvaluator
+    from quadfmu.sweep import Case
+
+    with LoopEvaluator(FMU_DIR / "QuadrotorLoop.fmu") as ev:
+        starts = {n: float(v.start) for n, v in ev.variables.items() if v.type == "Real"
+                  and v.start is not None}
+    out = []
+    for scenario in ("paper", "figure8"):
+        for label, f in (("nominal", 1.0), ("0.75x", 0.75), ("1.3x", 1.3)):
+            base = tuple((f"plant.{k}", f * starts[f"quadrotorplant.{k}"])
+                         for k in ("m", "Ix", "Iy", "Iz")) if f != 1.0 else ()
+            out.append(Case(f"{scenario}/{label}", scenario, stop, base))
+    return out
+
+
+def section_tuner(workers: list[int], candidates: int, stop: float, repeat: int) -> dict[str, Any]:
+    """Paper-length cases per second through QuadrotorLoop.fmu on Dask: one case per task
+    against six cases per task; a fresh LocalCluster per (round, variant), warmed up, then one
+    timed map. The candidate is CGNFTSMC's search-space point at its defaults (every parameter
+    the tuner sets: 85 assignments)."""
+    from quadfmu.container import LoopEvaluator
+    from quadfmu.fmu import controller_variables
+    from quadfmu.sweep import CaseBatchSpec, DaskRunner, EvaluatorSpec
+    from quadfmu.tune import search_space
+
+    loop = FMU_DIR / "QuadrotorLoop.fmu"
+    starts = {n: v.start for n, v in controller_variables(FMU_DIR / "QuadrotorController.fmu").items()}
+    space = search_space("cgnftsmc", starts)
+    point = space.assignments(space.defaults())
+    cases = tuner_cases(stop)
+    specs = {"case per task": EvaluatorSpec.from_path(loop, scenario=1, stop=stop),
+             "6 cases per task": CaseBatchSpec.from_path(loop, cases)}
+    per_task = {"case per task": 1, "6 cases per task": len(cases)}
+    length = stop / 40.0  # paper-length cases per case
+
+    def one(variant: str, w: int) -> dict[str, Any]:
+        n_cases = per_task[variant]
+        tasks = max(2 * w, round(candidates * len(cases) / n_cases))  # the same cases per variant
+        runner = DaskRunner(specs[variant], w)
+        try:
+            list(runner.map([point] * (2 * w)))  # warm-up: plugins, extraction, first dlopen
+            t0 = time.perf_counter()
+            results = list(runner.map([point] * tasks))
+            dt = time.perf_counter() - t0
+        finally:
+            runner.close()
+        failed = sum(c["error"] is not None for _, r in results for c in r["cases"])
+        return {"rate": tasks * n_cases * length / dt, "total": dt, "cases": tasks * n_cases,
+                "failed": failed}
+
+    def serial() -> dict[str, Any]:
+        with LoopEvaluator(loop) as ev:
+            prepared = [ev.prepare(c.scenario, c.stop, c.base) for c in cases]
+            one_step = ev.prepare("paper", H)
+            prepared[0].run(point)
+            t0 = time.perf_counter()
+            for p in prepared:
+                p.run(point)
+            dt = time.perf_counter() - t0
+            ts = []
+            for _ in range(50):
+                t1 = time.perf_counter()
+                one_step.run(point)
+                ts.append(time.perf_counter() - t1)
+        return {"rate": len(prepared) * length / dt, "setup_us": 1e6 * statistics.median(ts)}
+
+    variants = {f"{v}/{w}": (lambda v=v, w=w: one(v, w)) for v in specs for w in workers}
+    variants["serial"] = serial
+    raw = interleaved(variants, repeat)
+    return {"stop": stop, "cases": [c.name for c in cases], "candidates_per_batch": candidates,
+            "assignments": len(point), "repeat": repeat,
+            "serial": {**summarise(raw["serial"], "rate"),
+                       "setup_us": statistics.median(s["setup_us"] for s in raw["serial"])},
+            "points": [{"variant": v, "workers": w, **summarise(raw[f"{v}/{w}"], "rate"),
+                        "failed": sum(s["failed"] for s in raw[f"{v}/{w}"])}
+                       for v in specs for w in workers]}
+
+
 # --------------------------------------------------------------------------- main
 def main(argv: Sequence[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--quick", action="store_true", help="tiny sizes (smoke test)")
     parser.add_argument("--repeat", type=int, default=None, help="rounds per section")
     parser.add_argument("--only", nargs="*", default=None,
-                        choices=("loop", "steps", "substeps", "dask"))
+                        choices=("loop", "steps", "substeps", "dask", "tuner"))
     parser.add_argument("--out", type=Path, default=ROOT / "bench" / "results" / "python.json")
     args = parser.parse_args(argv)
     quick = args.quick
     repeat = args.repeat or (2 if quick else 5)
-    sections = args.only or ["loop", "steps", "substeps", "dask"]
+    sections = args.only or ["loop", "steps", "substeps", "dask", "tuner"]
 
     result: dict[str, Any] = {}
     if args.only and args.out.is_file():  # a partial run updates the sections it ran
@@ -465,22 +552,25 @@ def main(argv: Sequence[str] | None = None) -> int:
         result["machine_after"] = machine()
         args.out.parent.mkdir(parents=True, exist_ok=True)
         args.out.write_text(json.dumps(result, indent=1) + "\n")
+    fmus: dict[str, Any] = {}
+    pairs: dict[str, Any] = {}
     peer_dir = Path(tempfile.mkdtemp(prefix="bench-peer-")) if quick else BENCH_FMU_DIR
-    peer_ctrl, peer_plant = build_peer(peer_dir)
-    fmus = {"ctrl": Fmu(FMU_DIR / "QuadrotorController.fmu"),
-            "plant": Fmu(FMU_DIR / "QuadrotorPlant.fmu"),
-            "scen": Fmu(FMU_DIR / "QuadrotorScenario.fmu"),
-            "pass_c": Fmu(BENCH_FMU_DIR / "Passthrough.fmu"),
-            "pass_p": Fmu(BENCH_FMU_DIR / "Passthrough.fmu"),
-            "pass_s": Fmu(BENCH_FMU_DIR / "Passthrough.fmu"),
-            "peer_c": Fmu(peer_ctrl), "peer_p": Fmu(peer_plant)}
-    pairs = {"ours": Pair("ours", fmus["ctrl"], fmus["plant"], OURS),
-             "floor": Pair("floor", fmus["pass_c"], fmus["pass_p"], FLOOR),
-             "peer": Pair("peer", fmus["peer_c"], fmus["peer_p"], OURS),
-             "ours, 3 FMUs": Triple("ours, 3 FMUs", fmus["scen"], fmus["ctrl"], fmus["plant"],
-                                    OURS3),
-             "floor, 3 FMUs": Triple("floor, 3 FMUs", fmus["pass_s"], fmus["pass_c"],
-                                     fmus["pass_p"], FLOOR3)}
+    if {"loop", "steps", "substeps"} & set(sections):  # the FMU loops (not Dask's sections)
+        peer_ctrl, peer_plant = build_peer(peer_dir)
+        fmus = {"ctrl": Fmu(FMU_DIR / "QuadrotorController.fmu"),
+                "plant": Fmu(FMU_DIR / "QuadrotorPlant.fmu"),
+                "scen": Fmu(FMU_DIR / "QuadrotorScenario.fmu"),
+                "pass_c": Fmu(BENCH_FMU_DIR / "Passthrough.fmu"),
+                "pass_p": Fmu(BENCH_FMU_DIR / "Passthrough.fmu"),
+                "pass_s": Fmu(BENCH_FMU_DIR / "Passthrough.fmu"),
+                "peer_c": Fmu(peer_ctrl), "peer_p": Fmu(peer_plant)}
+        pairs = {"ours": Pair("ours", fmus["ctrl"], fmus["plant"], OURS),
+                 "floor": Pair("floor", fmus["pass_c"], fmus["pass_p"], FLOOR),
+                 "peer": Pair("peer", fmus["peer_c"], fmus["peer_p"], OURS),
+                 "ours, 3 FMUs": Triple("ours, 3 FMUs", fmus["scen"], fmus["ctrl"], fmus["plant"],
+                                        OURS3),
+                 "floor, 3 FMUs": Triple("floor, 3 FMUs", fmus["pass_s"], fmus["pass_c"],
+                                         fmus["pass_p"], FLOOR3)}
     try:
         if "loop" in sections:
             result["loop"] = section_loop(pairs, 200 if quick else 40_000, repeat, quick)
@@ -498,6 +588,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         if "dask" in sections:
             result["dask"] = section_dask([1, 2] if quick else [1, 2, 4], 4 if quick else 48,
                                           0.2 if quick else 5.0, 2 if quick else 3)
+            save()
+        if "tuner" in sections:
+            result["tuner"] = section_tuner([1, 2], 1 if quick else 8, 0.2 if quick else 40.0,
+                                            2 if quick else 3)
             save()
     finally:
         for f in fmus.values():

@@ -27,6 +27,7 @@ TARGETS = {
     "fmpy_floor": 1.05,  # fmpy loop over our FMUs / over Passthrough (at most)
     "paper_run": 3.0,  # one paper run through the FMUs / pure-Rust loop (at most)
     "peer": 7.0,  # PythonFMU peer / ours in the fmpy loop (at least)
+    "tuner": 30.0,  # paper-length cases/s through the loop FMU on 2 Dask workers (at least)
 }
 
 
@@ -123,9 +124,16 @@ def summarise(nat: dict[str, Any], py: dict[str, Any] | None) -> dict[str, Any]:
         t["peer"] = {"value": ratio(peer, ours), "target": TARGETS["peer"], "at_least": True,
                      "what": "fmpy loop per step: PythonFMU peer / our FMUs"}
     if py:
-        for key in ("steps", "substeps", "dask"):
+        for key in ("steps", "substeps", "dask", "tuner"):
             if key in py:
                 s["python"][key] = py[key]
+        batch = [p for p in py.get("tuner", {}).get("points", [])
+                 if p["workers"] == 2 and p["variant"] != "case per task"]
+        if batch:
+            t["tuner_throughput"] = {"value": batch[0]["median"], "target": TARGETS["tuner"],
+                                     "at_least": True,
+                                     "what": "tuner: paper-length cases/s through QuadrotorLoop.fmu "
+                                             f"on 2 Dask workers, {batch[0]['variant']}"}
         s["machine"] = {"before": py.get("machine_before"), "after": py.get("machine_after")}
     for v in t.values():
         v["verdict"] = verdict(v["value"], v["target"], not v.get("at_least"))
@@ -182,6 +190,15 @@ def markdown(s: dict[str, Any]) -> str:
         out += ["", f"| Dask workers ({d['stop']} s evaluations) | evaluations/s | start-up [s] |", "|---|---|---|"]
         for v in d["points"]:
             out.append(f"| {v['workers']} | {v['median']:.2f} | {v['startup_s']:.2f} |")
+    if "tuner" in py:
+        d = py["tuner"]
+        out += ["", f"| tuner, {d['stop']} s cases ({len(d['cases'])} per candidate) | Dask workers "
+                "| paper-length cases/s |", "|---|---|---|"]
+        for v in d["points"]:
+            out.append(f"| {v['variant']} | {v['workers']} | {v['median']:.2f} |")
+        out.append(f"| in process, serial (no Dask) | – | {d['serial']['median']:.2f} |")
+        out += ["", f"Set-up of one case in process (reset, {d['assignments']} assignments, "
+                f"initialisation, metrics; a one-step run): {d['serial']['setup_us']:.0f} µs."]
     m = s.get("machine")
     if m:
         b = m["before"]

@@ -39,6 +39,11 @@ def test_every_route_ran(quick):
     assert [p["substeps"] for p in quick["substeps"]["ours"]["points"]] == [1, 4]
     assert [p["workers"] for p in quick["dask"]["points"]] == [1, 2]
     assert all(p["failed"] == 0 for p in quick["dask"]["points"])
+    tuner = quick["tuner"]
+    assert [(p["variant"], p["workers"]) for p in tuner["points"]] == [
+        ("case per task", 1), ("case per task", 2), ("6 cases per task", 1), ("6 cases per task", 2)]
+    assert all(p["failed"] == 0 and p["median"] > 0 for p in tuner["points"])
+    assert tuner["serial"]["median"] > 0 and tuner["serial"]["setup_us"] > 0
 
 
 def test_the_peer_flies_our_law(quick):
