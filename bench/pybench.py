@@ -518,13 +518,29 @@ def section_tuner(workers: list[int], candidates: int, stop: float, repeat: int)
                 ts.append(time.perf_counter() - t1)
         return {"rate": len(prepared) * length / dt, "setup_us": 1e6 * statistics.median(ts)}
 
+    def empty() -> dict[str, Any]:
+        """Tasks per second of one-step cases on 2 workers: the per-task cost of Dask and of a
+        case's set-up, with (almost) no stepping."""
+        runner = DaskRunner(EvaluatorSpec.from_path(loop, scenario=1, stop=H), 2)
+        try:
+            list(runner.map([point] * 8))
+            n = 20 if stop < 1 else 200
+            t0 = time.perf_counter()
+            list(runner.map([point] * n))
+            dt = time.perf_counter() - t0
+        finally:
+            runner.close()
+        return {"ms_per_task": 1e3 * dt / n * 2}  # worker time per task (2 workers)
+
     variants = {f"{v}/{w}": (lambda v=v, w=w: one(v, w)) for v in specs for w in workers}
     variants["serial"] = serial
+    variants["empty"] = empty
     raw = interleaved(variants, repeat)
     return {"stop": stop, "cases": [c.name for c in cases], "candidates_per_batch": candidates,
             "assignments": len(point), "repeat": repeat,
             "serial": {**summarise(raw["serial"], "rate"),
                        "setup_us": statistics.median(s["setup_us"] for s in raw["serial"])},
+            "task_overhead_ms": summarise(raw["empty"], "ms_per_task"),
             "points": [{"variant": v, "workers": w, **summarise(raw[f"{v}/{w}"], "rate"),
                         "failed": sum(s["failed"] for s in raw[f"{v}/{w}"])}
                        for v in specs for w in workers]}

@@ -198,7 +198,9 @@ def markdown(s: dict[str, Any]) -> str:
             out.append(f"| {v['variant']} | {v['workers']} | {v['median']:.2f} |")
         out.append(f"| in process, serial (no Dask) | – | {d['serial']['median']:.2f} |")
         out += ["", f"Set-up of one case in process (reset, {d['assignments']} assignments, "
-                f"initialisation, metrics; a one-step run): {d['serial']['setup_us']:.0f} µs."]
+                f"initialisation, metrics; a one-step run): {d['serial']['setup_us']:.0f} µs. "
+                "A one-step task on 2 Dask workers: "
+                f"{d['task_overhead_ms']['median']:.2f} ms of worker time."]
     m = s.get("machine")
     if m:
         b = m["before"]
