@@ -470,7 +470,8 @@ def tuner_cases(stop: float) -> list[Any]:
 def section_tuner(workers: list[int], candidates: int, stop: float, repeat: int) -> dict[str, Any]:
     """Paper-length cases per second through QuadrotorLoop.fmu on Dask: one case per task
     against six cases per task; a fresh LocalCluster per (round, variant), warmed up, then one
-    timed map. The candidate is CGNFTSMC's search-space point at its defaults (every parameter
+    timed map, with the CPU time of the whole cluster per paper-length case (2 cores / that is
+    the throughput on an otherwise idle machine). The candidate is CGNFTSMC's search-space point at its defaults (every parameter
     the tuner sets: 85 assignments)."""
     from quadfmu.container import LoopEvaluator
     from quadfmu.fmu import controller_variables
@@ -493,14 +494,17 @@ def section_tuner(workers: list[int], candidates: int, stop: float, repeat: int)
         runner = DaskRunner(specs[variant], w)
         try:
             list(runner.map([point] * (2 * w)))  # warm-up: plugins, extraction, first dlopen
+            cpu0 = cluster_cpu_seconds()
             t0 = time.perf_counter()
             results = list(runner.map([point] * tasks))
             dt = time.perf_counter() - t0
+            cpu = cluster_cpu_seconds() - cpu0
         finally:
             runner.close()
         failed = sum(c["error"] is not None for _, r in results for c in r["cases"])
-        return {"rate": tasks * n_cases * length / dt, "total": dt, "cases": tasks * n_cases,
-                "failed": failed}
+        done = tasks * n_cases * length
+        return {"rate": done / dt, "total": dt, "cases": tasks * n_cases, "failed": failed,
+                "cpu_ms_per_case": 1e3 * cpu / done}
 
     def serial() -> dict[str, Any]:
         with LoopEvaluator(loop) as ev:
@@ -542,8 +546,26 @@ def section_tuner(workers: list[int], candidates: int, stop: float, repeat: int)
                        "setup_us": statistics.median(s["setup_us"] for s in raw["serial"])},
             "task_overhead_ms": summarise(raw["empty"], "ms_per_task"),
             "points": [{"variant": v, "workers": w, **summarise(raw[f"{v}/{w}"], "rate"),
+                        "cpu_ms_per_case": summarise(raw[f"{v}/{w}"], "cpu_ms_per_case"),
                         "failed": sum(s["failed"] for s in raw[f"{v}/{w}"])}
                        for v in specs for w in workers]}
+
+
+def cluster_cpu_seconds() -> float:
+    """CPU seconds (user + system) of this process and all its descendants (the LocalCluster's
+    nannies and workers; the scheduler runs here): what a batch costs whatever else the machine
+    runs."""
+    import psutil
+
+    me = psutil.Process()
+    total = 0.0
+    for p in [me] + me.children(recursive=True):
+        try:
+            t = p.cpu_times()
+            total += t.user + t.system
+        except psutil.Error:
+            pass
+    return total
 
 
 # --------------------------------------------------------------------------- main

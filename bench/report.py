@@ -193,10 +193,11 @@ def markdown(s: dict[str, Any]) -> str:
     if "tuner" in py:
         d = py["tuner"]
         out += ["", f"| tuner, {d['stop']} s cases ({len(d['cases'])} per candidate) | Dask workers "
-                "| paper-length cases/s |", "|---|---|---|"]
+                "| paper-length cases/s | cluster CPU ms per case |", "|---|---|---|---|"]
         for v in d["points"]:
-            out.append(f"| {v['variant']} | {v['workers']} | {v['median']:.2f} |")
-        out.append(f"| in process, serial (no Dask) | – | {d['serial']['median']:.2f} |")
+            cpu = v.get("cpu_ms_per_case", {}).get("median")
+            out.append(f"| {v['variant']} | {v['workers']} | {v['median']:.2f} | {fmt(cpu)} |")
+        out.append(f"| in process, serial (no Dask) | – | {d['serial']['median']:.2f} | – |")
         out += ["", f"Set-up of one case in process (reset, {d['assignments']} assignments, "
                 f"initialisation, metrics; a one-step run): {d['serial']['setup_us']:.0f} µs. "
                 "A one-step task on 2 Dask workers: "
