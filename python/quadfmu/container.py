@@ -584,10 +584,14 @@ class _Group:
             self.values: Any = list(values)
         else:
             self.values = (_C_TYPES[type_] * n)(*values)
-        what = {"Enumeration": "Integer"}.get(type_, type_)
-        self.label = (f"set {self.names[0]} = {values[0]!r}" if n == 1
-                      else f"fmi2Set{what} ({n} values: {', '.join(self.names[:3])}, ...)")
-        self._setter = f"fmi2Set{what}"
+        self._setter = "fmi2SetInteger" if type_ == "Enumeration" else f"fmi2Set{type_}"
+
+    @property
+    def label(self) -> str:
+        """What an error says was being done: the one set, or the call and its first names."""
+        if self.n == 1:
+            return f"set {self.names[0]} = {self.values[0]!r}"
+        return f"{self._setter} ({self.n} values: {', '.join(self.names[:3])}, ...)"
 
     def set(self, slave: FMU2Slave) -> None:
         if self.type == "String":
@@ -662,9 +666,6 @@ class PreparedCase:
         groups, slots = self._layout(tuple(params))
         for (group, i, var), value in zip(slots, params.values()):
             group.values[i] = coerce_value(var, value)
-        for group in groups:  # the labels name the value of a single set, as one set did
-            if group.n == 1:
-                group.label = f"set {group.names[0]} = {group.values[0]!r}"
         evaluator = self.evaluator
         return evaluator._setup(evaluator._instance(), groups, self.n_steps)
 
