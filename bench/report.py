@@ -32,7 +32,7 @@ TARGETS = {
     "paper_run": 3.0,  # one paper run through the FMUs / pure-Rust loop (at most)
     "peer": 7.0,  # PythonFMU peer / ours in the fmpy loop (at least)
     "core_loop_ms": 30.0,  # quadcore's 40 s paper loop, ms (at most; issue 18)
-    "tuner_cases_per_s": 30.0,  # paper-length cases/s through QuadrotorLoop.fmu on Dask (at least)
+    "tuner": 30.0,  # paper-length cases/s through the loop FMU on 2 Dask workers (at least)
 }
 
 
@@ -132,20 +132,16 @@ def summarise(nat: dict[str, Any], py: dict[str, Any] | None) -> dict[str, Any]:
         t["peer"] = {"value": ratio(peer, ours), "target": TARGETS["peer"], "at_least": True,
                      "what": "fmpy loop per step: PythonFMU peer / our FMUs"}
     if py:
-        for key in ("steps", "substeps", "dask"):
+        for key in ("steps", "substeps", "dask", "tuner"):
             if key in py:
                 s["python"][key] = py[key]
-        d = py.get("dask")
-        if d and d.get("points"):
-            # Evaluations of `stop` seconds per second, as 40 s cases per second, on the most
-            # workers that fit the cores (2 here).
-            best = max((p for p in d["points"] if p["workers"] <= (py.get("machine_before") or {}).get("nproc", 2)),
-                       key=lambda p: p["workers"], default=None)
-            if best:
-                cases = best.get("cases_per_s", best["median"] * d["stop"] / 40.0)
-                t["tuner_cases_per_s"] = {"value": cases, "target": TARGETS["tuner_cases_per_s"], "at_least": True,
-                                          "unit": " /s", "what": f"tuner throughput: 40 s paper cases per second "
-                                          f"through QuadrotorLoop.fmu on Dask, {best['workers']} workers"}
+        batch = [p for p in py.get("tuner", {}).get("points", [])
+                 if p["workers"] == 2 and p["variant"] != "case per task"]
+        if batch:
+            t["tuner_throughput"] = {"value": batch[0]["median"], "target": TARGETS["tuner"],
+                                     "at_least": True,
+                                     "what": "tuner: paper-length cases/s through QuadrotorLoop.fmu "
+                                             f"on 2 Dask workers, {batch[0]['variant']}"}
         s["machine"] = {"before": py.get("machine_before"), "after": py.get("machine_after")}
     for v in t.values():
         v["verdict"] = verdict(v["value"], v["target"], not v.get("at_least"))
@@ -223,6 +219,18 @@ def markdown(s: dict[str, Any], before: dict[str, Any] | None = None,
         out += ["", f"| Dask workers ({d['stop']} s evaluations) | evaluations/s | start-up [s] |", "|---|---|---|"]
         for v in d["points"]:
             out.append(f"| {v['workers']} | {v['median']:.2f} | {v['startup_s']:.2f} |")
+    if "tuner" in py:
+        d = py["tuner"]
+        out += ["", f"| tuner, {d['stop']} s cases ({len(d['cases'])} per candidate) | Dask workers "
+                "| paper-length cases/s | cluster CPU ms per case |", "|---|---|---|---|"]
+        for v in d["points"]:
+            cpu = v.get("cpu_ms_per_case", {}).get("median")
+            out.append(f"| {v['variant']} | {v['workers']} | {v['median']:.2f} | {fmt(cpu)} |")
+        out.append(f"| in process, serial (no Dask) | – | {d['serial']['median']:.2f} | – |")
+        out += ["", f"Set-up of one case in process (reset, {d['assignments']} assignments, "
+                f"initialisation, metrics; a one-step run): {d['serial']['setup_us']:.0f} µs. "
+                "A one-step task on 2 Dask workers: "
+                f"{d['task_overhead_ms']['median']:.2f} ms of worker time."]
     m = s.get("machine")
     if m:
         b = m["before"]
