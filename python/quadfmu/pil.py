@@ -1,0 +1,213 @@
+"""Processor-in-the-loop: the controller FMU's laws on an emulated Cortex-M4F, bit for bit
+(``make pil``, issue 23).
+
+For each law (the FMU's ``controller`` = 1..4) :func:`main` flies the paper scenario through the
+fmpy loop (:func:`quadfmu.run`, ``target/fmu``), records the controller FMU's inputs at every
+sample into an input file, runs the firmware ``crates/pil-firmware`` on QEMU's ``mps2-an386``
+(semihosting file I/O, ``-icount``) over them and compares every output the board wrote with the
+FMU's output for the same inputs, bit for bit. It prints and stores (``summary.json``) the
+instructions per control step that QEMU counted; exit status 1 on any difference.
+
+The record format is the firmware's (``crates/pil-firmware/src/lib.rs``): a 24-byte header
+(8-byte magic, law u32, steps u32, step f64, little-endian), then one record per step of
+little-endian f64s: inputs :data:`INPUT_NAMES`, outputs :data:`OUTPUT_NAMES`.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import re
+import struct
+import subprocess
+import sys
+import time
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+import numpy as np
+
+from .names import CHANNELS, CONTROLLER_INPUTS
+from .paths import repo_root
+
+INPUT_MAGIC = b"QPILIN01"
+OUTPUT_MAGIC = b"QPILOT01"
+HEADER = struct.Struct("<8sIId")
+#: The input record: the controller FMU's inputs in the order the fmpy loop sets them.
+INPUT_NAMES: tuple[str, ...] = CONTROLLER_INPUTS
+#: The output record (the firmware's ``OUTPUT_NAMES``).
+OUTPUT_NAMES: tuple[str, ...] = (
+    ("thrust", "tau_x", "tau_y", "tau_z", "omega_1", "omega_2", "omega_3", "omega_4", "phi_d",
+     "theta_d", "u_x", "u_y", "u_z")
+    + tuple(f"eso.{c}.{k}" for c in CHANNELS for k in ("pos", "vel", "dist"))
+    + tuple(f"s.{c}" for c in CHANNELS)
+)
+LAWS = {1: "CGNFTSMC", 2: "NFTSMC", 3: "PD+ESO", 4: "PID-PID"}
+#: The board: AN386's SysTick counts the 25 MHz system clock.
+MACHINE = "mps2-an386"
+SYSTICK_HZ = 25e6
+
+
+def write_record(path: Path, magic: bytes, law: int, h: float, rows: np.ndarray) -> None:
+    """A record file: header, then ``rows`` (steps x values) as little-endian f64."""
+    rows = np.ascontiguousarray(rows, dtype="<f8")
+    path.write_bytes(HEADER.pack(magic, law, rows.shape[0], h) + rows.tobytes())
+
+
+def read_record(path: Path, magic: bytes, width: int) -> tuple[int, float, np.ndarray]:
+    """(law, step, rows) of a record file whose header starts with ``magic``; ValueError when
+    the magic, or the length the header announces, is not what the file holds."""
+    data = path.read_bytes()
+    if len(data) < HEADER.size:
+        raise ValueError(f"{path}: {len(data)} bytes, shorter than a header")
+    got, law, steps, h = HEADER.unpack_from(data)
+    if got != magic:
+        raise ValueError(f"{path}: magic {got!r}, expected {magic!r}")
+    body = len(data) - HEADER.size
+    if body != steps * width * 8:
+        raise ValueError(f"{path}: {body} bytes of records, the header says {steps} steps of "
+                         f"{width} values")
+    rows = np.frombuffer(data, dtype="<f8", offset=HEADER.size).reshape(steps, width)
+    return law, h, rows
+
+
+@dataclass
+class Mismatch:
+    """The first output that differs: step, output name, both values and their bits."""
+
+    step: int
+    name: str
+    fmu: float
+    board: float
+    count: int
+
+    def __str__(self) -> str:
+        f, b = np.float64(self.fmu), np.float64(self.board)
+        return (f"{self.count} values differ; first at step {self.step}, {self.name}: FMU "
+                f"{f!r} ({f.view('<u8'):#018x}), board {b!r} ({b.view('<u8'):#018x})")
+
+
+def compare_bits(fmu: np.ndarray, board: np.ndarray,
+                 names: tuple[str, ...] = OUTPUT_NAMES) -> Mismatch | None:
+    """None when the two arrays are equal bit for bit (NaN payloads and signed zeros too)."""
+    if fmu.shape != board.shape:
+        raise ValueError(f"shapes differ: FMU {fmu.shape}, board {board.shape}")
+    differ = np.ascontiguousarray(fmu, "<f8").view("<u8") != \
+        np.ascontiguousarray(board, "<f8").view("<u8")
+    if not differ.any():
+        return None
+    k, j = np.argwhere(differ)[0]
+    return Mismatch(int(k), names[j], float(fmu[k, j]), float(board[k, j]), int(differ.sum()))
+
+
+@dataclass
+class Timing:
+    """The firmware's SysTick readings of one run (``CAL`` and ``PIL`` lines of its output)."""
+
+    empty: int       # ticks between two back-to-back reads
+    spin: int        # ticks of 20000 known instructions (+ the empty interval's and a call's)
+    steps: int
+    first: int       # ticks of the first step (it also initialises the states)
+    sum: int         # ticks of steps 1 .. steps-1
+    min: int
+    max: int
+
+    @classmethod
+    def parse(cls, text: str) -> "Timing":
+        cal = re.search(r"^CAL empty=(\d+) spin20000=(\d+)$", text, re.M)
+        pil = re.search(r"^PIL law=\d+ steps=(\d+) first=(\d+) sum=(\d+) min=(\d+) max=(\d+)$",
+                        text, re.M)
+        if not (cal and pil):
+            raise ValueError(f"no CAL/PIL lines in the firmware's output:\n{text}")
+        return cls(*map(int, cal.groups()), *map(int, pil.groups()))
+
+    def instructions(self, shift: int) -> dict[str, float]:
+        """Instructions per step: ticks over QEMU's ticks per instruction (``-icount shift``:
+        2^shift ns per instruction, SysTick at 25 MHz), less the reads' own interval."""
+        per = 2.0 ** shift * 1e-9 * SYSTICK_HZ
+        net = lambda ticks: (ticks - self.empty) / per  # noqa: E731
+        return {"mean": net(self.sum / (self.steps - 1)), "min": net(self.min),
+                "max": net(self.max), "first": net(self.first),
+                "calibration": (self.spin - self.empty) / per / 20000}
+
+
+def run_board(firmware: Path, inputs: Path, outputs: Path, shift: int, cwd: Path,
+              timeout: float) -> str:
+    """Run the firmware under QEMU over ``inputs`` (paths relative to ``cwd``); its output."""
+    r = subprocess.run(["qemu-system-arm", "-M", MACHINE, "-nographic", "-monitor", "none",
+                        "-serial", "none", "-icount", f"shift={shift}", "-kernel", str(firmware),
+                        "-semihosting-config",
+                        f"enable=on,target=native,arg=pil-firmware,arg={inputs},arg={outputs}"],
+                       cwd=cwd, capture_output=True, text=True, timeout=timeout)
+    if r.returncode != 0:
+        raise RuntimeError(f"the board failed (exit {r.returncode}):\n{r.stdout}{r.stderr}")
+    return r.stdout
+
+
+def shared_versions_differ(a: Path, b: Path) -> dict[str, tuple[str, str]]:
+    """Crates both Cargo.lock files hold at different versions ({} when the maths is one)."""
+    def versions(lock: Path) -> dict[str, set[str]]:
+        out: dict[str, set[str]] = {}
+        for name, version in re.findall(r'^name = "([^"]+)"\nversion = "([^"]+)"',
+                                        lock.read_text(), re.M):
+            out.setdefault(name, set()).add(version)
+        return out
+    va, vb = versions(a), versions(b)
+    return {n: (",".join(sorted(va[n])), ",".join(sorted(vb[n])))
+            for n in va.keys() & vb.keys() if va[n] != vb[n]}
+
+
+def main(argv: list[str] | None = None) -> int:
+    root = repo_root()
+    ap = argparse.ArgumentParser(prog="python -m quadfmu.pil", description=__doc__.split("\n\n")[0])
+    ap.add_argument("--firmware", type=Path, required=True, help="the firmware ELF")
+    ap.add_argument("--out", type=Path, default=Path("target/pil"), help="record directory")
+    ap.add_argument("--fmu-dir", type=Path, default=None, help="default: target/fmu")
+    ap.add_argument("--stop", type=float, default=3.0, help="seconds of the paper scenario")
+    ap.add_argument("--laws", type=int, nargs="+", default=[1, 2, 3, 4], choices=[1, 2, 3, 4])
+    ap.add_argument("--shift", type=int, default=6, help="QEMU -icount shift")
+    args = ap.parse_args(argv)
+
+    from .api import run  # fmpy: only when running
+
+    differ = shared_versions_differ(root / "Cargo.lock",
+                                    root / "crates" / "pil-firmware" / "Cargo.lock")
+    if differ:
+        print(f"pil: the firmware's Cargo.lock has other versions of crates the FMU uses: "
+              f"{differ}", file=sys.stderr)
+        return 1
+    out = args.out if args.out.is_absolute() else root / args.out
+    out.mkdir(parents=True, exist_ok=True)
+    summary, failed = {"machine": MACHINE, "icount_shift": args.shift, "stop": args.stop,
+                       "laws": {}}, False
+    for law in args.laws:
+        r = run(law, "paper", stop=args.stop, fmu_dir=args.fmu_dir)
+        inputs = r.cols(INPUT_NAMES)
+        expected = r.cols(OUTPUT_NAMES)
+        fin, fout = out / f"law{law}.in", out / f"law{law}.out"
+        write_record(fin, INPUT_MAGIC, law, r.step, inputs)
+        fout.unlink(missing_ok=True)
+        t0 = time.perf_counter()
+        text = run_board(args.firmware.resolve(), fin.relative_to(root), fout.relative_to(root),
+                         args.shift, root, timeout=300)
+        wall = time.perf_counter() - t0
+        got_law, got_h, board = read_record(fout, OUTPUT_MAGIC, len(OUTPUT_NAMES))
+        if (got_law, got_h) != (law, r.step):
+            raise ValueError(f"{fout}: law {got_law}, step {got_h}; expected {law}, {r.step}")
+        timing = Timing.parse(text)
+        mismatch = compare_bits(expected, board)
+        ins = timing.instructions(args.shift)
+        summary["laws"][LAWS[law]] = {"law": law, "steps": len(inputs), "values": expected.size,
+                                      "bit_for_bit": mismatch is None, "qemu_seconds": wall,
+                                      "instructions_per_step": ins, "ticks": asdict(timing)}
+        verdict = "bit for bit" if mismatch is None else f"DIFFERS: {mismatch}"
+        print(f"pil: law {law} {LAWS[law]:9s} {len(inputs)} steps x {len(OUTPUT_NAMES)} outputs "
+              f"{verdict}; {ins['mean']:.0f} instructions/step (min {ins['min']:.0f}, max "
+              f"{ins['max']:.0f}, first {ins['first']:.0f}); QEMU {wall:.2f} s")
+        failed |= mismatch is not None
+    (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
