@@ -17,13 +17,13 @@ FUZZ_SECONDS ?= 1200
 FUZZ_SEED    ?= 1
 
 .PHONY: paper test setup system toolchain venv fmu embedded lint rust-test python-test xml clean \
-        fuzz-build fuzz-smoke fuzz memcheck wine-check wine-test bench bench-fmu
+        fuzz-build fuzz-smoke fuzz memcheck wine-check wine-test bench bench-fmu pil pil-setup
 
 paper: venv
 	./build-fmu --platforms auto
 	$(PY) -m quadfmu paper
 
-test: setup lint rust-test embedded fmu memcheck wine-test fuzz-smoke python-test
+test: setup lint rust-test embedded pil fmu memcheck wine-test fuzz-smoke python-test
 
 setup: system toolchain venv
 
@@ -41,7 +41,9 @@ VALGRIND_NEEDS := valgrind=valgrind
 # make wine-test: Debian 12's Wine 8.0, 64-bit only (wine64 has no command of its own on PATH),
 # without the X/audio/font recommends.
 WINE_NEEDS := wine=wine wineserver=wine wineboot=wine /usr/lib/wine/wine64=wine64
-SYSTEM_NEEDS := $(MINGW_NEEDS) $(VALGRIND_NEEDS) $(WINE_NEEDS)
+# make pil: the emulated Cortex-M4F board (QEMU's mps2-an386).
+QEMU_NEEDS := qemu-system-arm=qemu-system-arm
+SYSTEM_NEEDS := $(MINGW_NEEDS) $(VALGRIND_NEEDS) $(WINE_NEEDS) $(QEMU_NEEDS)
 
 # `require NEEDS` (COMMAND=PACKAGE words): does nothing when every command is there. Else, as
 # root with apt-get, installs the packages of the missing commands, all at once (one apt-get
@@ -85,6 +87,25 @@ fmu:
 # The control laws and the plant, built without std for a flight board.
 embedded:
 	cargo build -p quadcore --release --target $(EMBEDDED_TARGET)
+
+# Processor-in-the-loop (BENCHMARKS.md, "On the flight board"): the firmware crates/pil-firmware
+# (its own workspace, thumbv7em-none-eabihf: linted, its record format unit-tested on the host,
+# built), then python/quadfmu/pil.py: the paper scenario, 3 s at 1 kHz, for each of the four
+# laws through the fmpy loop over the linux64 FMUs (target/pil/fmu), the controller's inputs
+# recorded, run on QEMU's mps2-an386 under -icount, every output compared bit for bit with the
+# FMU's; instructions per step in target/pil/summary.json. Needs only qemu-system-arm (installed
+# as root when missing) and the rustup target, not make test's whole set-up.
+PIL_FIRMWARE := target/pil-firmware/$(EMBEDDED_TARGET)/release/pil-firmware
+pil-setup:
+	$(call require,$(QEMU_NEEDS))
+	rustup target add $(EMBEDDED_TARGET)
+
+pil: pil-setup venv
+	cd crates/pil-firmware && cargo fmt --check && cargo clippy --release -- -D warnings
+	cd crates/pil-firmware && cargo test --lib --target x86_64-unknown-linux-gnu
+	cd crates/pil-firmware && cargo build --release
+	./build-fmu --platforms linux64 --out target/pil/fmu
+	$(PY) -m quadfmu.pil --firmware $(PIL_FIRMWARE) --fmu-dir target/pil/fmu --out target/pil
 
 lint:
 	cargo fmt --all --check
