@@ -10,6 +10,8 @@
 //!   `x_ref y_ref z_ref psi_ref x y z phi theta psi vx vy vz phi_dot theta_dot psi_dot`;
 //! * output, [`OUTPUTS`] values: the FMU outputs named in [`OUTPUT_NAMES`].
 //!
+//! The records are `f64` whatever the laws compute in: [`Real`] converts (the identity for the
+//! shipped `f64` laws; `make pil-f32` builds this crate against an `f32` copy of quadcore).
 //! No allocation, no std: the same code runs on the board and in the host's unit tests.
 #![cfg_attr(not(test), no_std)]
 #![forbid(unsafe_code)]
@@ -73,6 +75,34 @@ pub const OUTPUT_NAMES: [&str; OUTPUTS] = [
     "s.psi",
 ];
 
+/// The laws' float type as the records carry it (`f64`).
+pub trait Real: Copy {
+    fn from_record(x: f64) -> Self;
+    fn to_record(self) -> f64;
+}
+
+impl Real for f64 {
+    #[inline]
+    fn from_record(x: f64) -> Self {
+        x
+    }
+    #[inline]
+    fn to_record(self) -> f64 {
+        self
+    }
+}
+
+impl Real for f32 {
+    #[inline]
+    fn from_record(x: f64) -> Self {
+        x as f32
+    }
+    #[inline]
+    fn to_record(self) -> f64 {
+        f64::from(self)
+    }
+}
+
 /// What is wrong with a header.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum FormatError {
@@ -129,7 +159,7 @@ fn f64_at(b: &[u8], i: usize) -> f64 {
 
 /// One input record: the reference and the measurement of a sample.
 pub fn decode_inputs(b: &[u8; INPUT_LEN]) -> (Reference, Measurement) {
-    let v = |i: usize| f64_at(b, 8 * i);
+    let v = |i: usize| Real::from_record(f64_at(b, 8 * i));
     let r = Reference {
         pos: [v(0), v(1), v(2)],
         psi: v(3),
@@ -148,7 +178,7 @@ pub fn encode_inputs(r: &Reference, y: &Measurement) -> [u8; INPUT_LEN] {
     let mut b = [0u8; INPUT_LEN];
     let values = r.pos.iter().chain([&r.psi]).chain(&y.pos).chain(&y.att);
     for (i, v) in values.chain(&y.vel).chain(&y.rate).enumerate() {
-        b[8 * i..8 * i + 8].copy_from_slice(&v.to_le_bytes());
+        b[8 * i..8 * i + 8].copy_from_slice(&v.to_record().to_le_bytes());
     }
     b
 }
@@ -159,7 +189,7 @@ pub fn encode_outputs(o: &Output, b: &mut [u8; OUTPUT_LEN]) {
     let head = head.chain([o.phi_d, o.theta_d]).chain(o.virtual_force);
     let values = head.chain(o.eso.iter().flatten().copied()).chain(o.s);
     for (i, v) in values.enumerate() {
-        b[8 * i..8 * i + 8].copy_from_slice(&v.to_le_bytes());
+        b[8 * i..8 * i + 8].copy_from_slice(&v.to_record().to_le_bytes());
     }
 }
 

@@ -25,7 +25,7 @@ use cortex_m_rt::entry;
 use cortex_m_semihosting::debug::{self, EXIT_FAILURE, EXIT_SUCCESS};
 use cortex_m_semihosting::hprintln;
 use pil_firmware::{
-    decode_inputs, encode_outputs, Header, HEADER_LEN, INPUT_LEN, INPUT_MAGIC, OUTPUT_LEN,
+    decode_inputs, encode_outputs, Header, Real, HEADER_LEN, INPUT_LEN, INPUT_MAGIC, OUTPUT_LEN,
     OUTPUT_MAGIC,
 };
 use quadcore::{Controller, ControllerKind, ControllerParams};
@@ -158,8 +158,9 @@ fn run(input: &[u8], output: &[u8]) -> Result<(), &'static str> {
         ..Default::default()
     };
     params.validate().map_err(|_| "invalid parameters")?;
+    let h = Real::from_record(header.h);
     params
-        .validate_step(header.h)
+        .validate_step(h)
         .map_err(|_| "step too long for the ESOs")?;
     let mut ctrl = Controller::new(params);
 
@@ -185,7 +186,7 @@ fn run(input: &[u8], output: &[u8]) -> Result<(), &'static str> {
             let (r, y) = decode_inputs(rec);
             let start = SYST::get_current();
             let o = ctrl.output(&r, &y);
-            ctrl.advance(&r, &y, &o, header.h);
+            ctrl.advance(&r, &y, &o, h);
             let ticks = elapsed(start, SYST::get_current());
             encode_outputs(&o, out);
             if done + k == 0 {
