@@ -17,7 +17,7 @@ FUZZ_SECONDS ?= 1200
 FUZZ_SEED    ?= 1
 
 .PHONY: paper test setup system toolchain venv fmu embedded lint rust-test python-test xml clean \
-        fuzz-build fuzz-smoke fuzz memcheck wine-check wine-test bench bench-fmu pil pil-setup
+        fuzz-build fuzz-smoke fuzz memcheck wine-check wine-test bench bench-fmu pil pil-setup pil-f32
 
 paper: venv
 	./build-fmu --platforms auto
@@ -106,6 +106,12 @@ pil: pil-setup venv
 	cd crates/pil-firmware && cargo build --release
 	./build-fmu --platforms linux64 --out target/pil/fmu
 	$(PY) -m quadfmu.pil --firmware $(PIL_FIRMWARE) --fmu-dir target/pil/fmu --out target/pil
+
+# The same, plus the laws' cost in f32 (BENCHMARKS.md): the firmware built against a copy of
+# quadcore generated in target/pil/f32 with every f64 read as f32 (the shipped code is f64 and
+# stays so). Not part of make test.
+pil-f32: pil
+	$(PY) -m quadfmu.pil --firmware $(PIL_FIRMWARE) --fmu-dir target/pil/fmu --out target/pil --f32
 
 lint:
 	cargo fmt --all --check

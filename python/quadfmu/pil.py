@@ -157,6 +157,90 @@ def shared_versions_differ(a: Path, b: Path) -> dict[str, tuple[str, str]]:
             for n in va.keys() & vb.keys() if va[n] != vb[n]}
 
 
+#: libm's f64 functions quadcore calls, each with an f32 twin named ``<name>f``.
+_LIBM = ("acos", "asin", "atan2", "ceil", "cos", "exp", "fabs", "floor", "hypot", "ilogb",
+         "ldexp", "log", "pow", "scalbn", "sin", "sincos", "sqrt", "tan")
+#: The f32 copy's power kernel: ``libm::powf`` (quadcore's f64 kernel splits f64 bits).
+_POWF_KERNEL = """    /// The kernel, for finite `x > 0`: in this f32 copy, `libm::powf`.
+    #[inline]
+    fn finite(&self, x: f32) -> f32 {
+        libm::powf(x, self.a)
+    }
+}
+"""
+
+
+def f32_source(name: str, text: str) -> str:
+    """quadcore's source file ``name`` in f32: every ``f64`` reads ``f32``, each libm call its
+    f32 twin, ``f64::from(int)`` a cast; power.rs's bit-level kernel becomes ``libm::powf``."""
+    text = re.sub(r"\bf64::from\(((?:[^()]|\([^()]*\))*)\)", r"((\1) as f64)", text)
+    text = re.sub(r"(?:\b|(?<=\d))f64\b", "f32", text)  # f64, 35f64
+    text = re.sub(r"\blibm::(" + "|".join(_LIBM) + r")\(", r"libm::\1f(", text)
+    if name == "power.rs":
+        text = text.replace('include!(concat!(env!("OUT_DIR"), "/power_tables.rs"));', "")
+        text = re.sub(r"^const (LN2_32_HI|LN2_32_LO|INV_LN2_32|ROUND|TWO54):[^\n]*\n", "", text,
+                      flags=re.M)  # the f64 kernel's constants
+        head = text.split("    /// The kernel, for finite `x > 0`.")[0]
+        tail = text[text.index("#[cfg(test)]"):] if "#[cfg(test)]" in text else ""
+        text = head + _POWF_KERNEL + "\n" + tail
+    return text
+
+
+def build_f32_firmware(root: Path) -> Path:
+    """Generate target/pil/f32/{quadcore,pil-firmware} (quadcore in f32, :func:`f32_source`;
+    the firmware as is, against it), build the firmware, return its ELF. Files are rewritten
+    only when they change, so a second build is cargo's no-op."""
+    base = root / "target" / "pil" / "f32"
+
+    def put(path: Path, text: str) -> None:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        if not path.is_file() or path.read_text() != text:
+            path.write_text(text)
+
+    core = root / "crates" / "quadcore"
+    manifest = (core / "Cargo.toml").read_text()
+    manifest = re.sub(r"(\w+)\.workspace = true", lambda m: {
+        "version": 'version = "0.1.0"', "edition": 'edition = "2021"',
+        "license": 'license = "MIT OR Apache-2.0"',
+        "authors": 'authors = ["Quadrotor FMU developers"]'}[m.group(1)], manifest)
+    manifest = manifest.split("[build-dependencies]")[0]  # no tables to build in f32
+    put(base / "quadcore" / "Cargo.toml", manifest)
+    for f in sorted((core / "src").glob("*.rs")):
+        put(base / "quadcore" / "src" / f.name, f32_source(f.name, f.read_text()))
+    fw = root / "crates" / "pil-firmware"
+    for rel in ("Cargo.toml", "Cargo.lock", "build.rs", "memory.x", "src/lib.rs", "src/main.rs"):
+        put(base / "pil-firmware" / rel, (fw / rel).read_text())
+    config = (fw / ".cargo" / "config.toml").read_text()
+    put(base / "pil-firmware" / ".cargo" / "config.toml",
+        config.replace('target-dir = "../../target/pil-firmware"', 'target-dir = "../target"'))
+    r = subprocess.run(["cargo", "build", "--release", "--quiet"], cwd=base / "pil-firmware",
+                       capture_output=True, text=True)
+    if r.returncode != 0:
+        raise RuntimeError(f"the f32 firmware does not build:\n{r.stderr[-4000:]}")
+    return base / "target" / "thumbv7em-none-eabihf" / "release" / "pil-firmware"
+
+
+def f32_runs(root: Path, out: Path, laws: list[int], shift: int) -> dict[str, dict]:
+    """The f32 firmware over the recorded inputs of ``laws``: instructions per step, and the
+    largest deviation of its command from the FMU's (open loop: the f64 run's inputs)."""
+    firmware, result = build_f32_firmware(root), {}
+    for law in laws:
+        fin, fout = out / f"law{law}.in", out / f"law{law}.f32.out"
+        _, _, inputs = read_record(fin, INPUT_MAGIC, len(INPUT_NAMES))
+        _, _, expected = read_record(out / f"law{law}.out", OUTPUT_MAGIC, len(OUTPUT_NAMES))
+        text = run_board(firmware, fin.relative_to(root), fout.relative_to(root), shift, root,
+                         timeout=300)
+        board = read_record(fout, OUTPUT_MAGIC, len(OUTPUT_NAMES))[2]
+        ins = Timing.parse(text).instructions(shift)
+        dev = np.abs(board - expected).max(axis=0)
+        result[LAWS[law]] = {"instructions_per_step": ins,
+                             "max_abs_deviation": dict(zip(OUTPUT_NAMES[:4], dev[:4].tolist()))}
+        print(f"pil: law {law} {LAWS[law]:9s} f32: {ins['mean']:.0f} instructions/step (min "
+              f"{ins['min']:.0f}, max {ins['max']:.0f}); largest |thrust - FMU's| "
+              f"{dev[0]:.2e} N, |tau - FMU's| {dev[1:4].max():.2e} N.m")
+    return result
+
+
 def main(argv: list[str] | None = None) -> int:
     root = repo_root()
     ap = argparse.ArgumentParser(prog="python -m quadfmu.pil", description=__doc__.split("\n\n")[0])
@@ -166,6 +250,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--stop", type=float, default=3.0, help="seconds of the paper scenario")
     ap.add_argument("--laws", type=int, nargs="+", default=[1, 2, 3, 4], choices=[1, 2, 3, 4])
     ap.add_argument("--shift", type=int, default=6, help="QEMU -icount shift")
+    ap.add_argument("--f32", action="store_true",
+                    help="also the cost of the laws in f32 (a generated copy of quadcore, "
+                         "make pil-f32), and how far its commands are from the FMU's")
     args = ap.parse_args(argv)
 
     from .api import run  # fmpy: only when running
@@ -205,6 +292,8 @@ def main(argv: list[str] | None = None) -> int:
               f"{verdict}; {ins['mean']:.0f} instructions/step (min {ins['min']:.0f}, max "
               f"{ins['max']:.0f}, first {ins['first']:.0f}); QEMU {wall:.2f} s")
         failed |= mismatch is not None
+    if args.f32:
+        summary["f32"] = f32_runs(root, out, args.laws, args.shift)
     (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
     return 1 if failed else 0
 
