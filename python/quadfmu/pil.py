@@ -124,6 +124,8 @@ class Timing:
     def instructions(self, shift: int) -> dict[str, float]:
         """Instructions per step: ticks over QEMU's ticks per instruction (``-icount shift``:
         2^shift ns per instruction, SysTick at 25 MHz), less the reads' own interval."""
+        if self.steps < 2:
+            raise ValueError("the instructions per step need at least two steps")
         per = 2.0 ** shift * 1e-9 * SYSTICK_HZ
         net = lambda ticks: (ticks - self.empty) / per  # noqa: E731
         return {"mean": net(self.sum / (self.steps - 1)), "min": net(self.min),
@@ -133,7 +135,10 @@ class Timing:
 
 def run_board(firmware: Path, inputs: Path, outputs: Path, shift: int, cwd: Path,
               timeout: float) -> str:
-    """Run the firmware under QEMU over ``inputs`` (paths relative to ``cwd``); its output."""
+    """Run the firmware under QEMU over ``inputs`` into ``outputs`` (relative to ``cwd``, where
+    QEMU runs; semihosting passes them space-separated); what the firmware printed."""
+    if " " in f"{inputs}{outputs}":
+        raise ValueError(f"the board's file names cannot hold spaces: {inputs}, {outputs}")
     r = subprocess.run(["qemu-system-arm", "-M", MACHINE, "-nographic", "-monitor", "none",
                         "-serial", "none", "-icount", f"shift={shift}", "-kernel", str(firmware),
                         "-semihosting-config",
@@ -228,8 +233,7 @@ def f32_runs(root: Path, out: Path, laws: list[int], shift: int) -> dict[str, di
         fin, fout = out / f"law{law}.in", out / f"law{law}.f32.out"
         _, _, inputs = read_record(fin, INPUT_MAGIC, len(INPUT_NAMES))
         _, _, expected = read_record(out / f"law{law}.out", OUTPUT_MAGIC, len(OUTPUT_NAMES))
-        text = run_board(firmware, fin.relative_to(root), fout.relative_to(root), shift, root,
-                         timeout=300)
+        text = run_board(firmware, Path(fin.name), Path(fout.name), shift, out, timeout=300)
         board = read_record(fout, OUTPUT_MAGIC, len(OUTPUT_NAMES))[2]
         ins = Timing.parse(text).instructions(shift)
         dev = np.abs(board - expected).max(axis=0)
@@ -275,8 +279,8 @@ def main(argv: list[str] | None = None) -> int:
         write_record(fin, INPUT_MAGIC, law, r.step, inputs)
         fout.unlink(missing_ok=True)
         t0 = time.perf_counter()
-        text = run_board(args.firmware.resolve(), fin.relative_to(root), fout.relative_to(root),
-                         args.shift, root, timeout=300)
+        text = run_board(args.firmware.resolve(), Path(fin.name), Path(fout.name), args.shift,
+                         out, timeout=300)
         wall = time.perf_counter() - t0
         got_law, got_h, board = read_record(fout, OUTPUT_MAGIC, len(OUTPUT_NAMES))
         if (got_law, got_h) != (law, r.step):
