@@ -101,9 +101,9 @@ pil-setup:
 	rustup target add $(EMBEDDED_TARGET)
 
 pil: pil-setup venv
-	cd crates/pil-firmware && cargo fmt --check && cargo clippy --release -- -D warnings
-	cd crates/pil-firmware && cargo test --lib --target x86_64-unknown-linux-gnu
-	cd crates/pil-firmware && cargo build --release
+	cd crates/pil-firmware && cargo fmt --check && cargo clippy --locked --release -- -D warnings
+	cd crates/pil-firmware && cargo test --locked --lib --target x86_64-unknown-linux-gnu
+	cd crates/pil-firmware && cargo build --locked --release
 	./build-fmu --platforms linux64 --out target/pil/fmu
 	$(PY) -m quadfmu.pil --firmware $(PIL_FIRMWARE) --fmu-dir target/pil/fmu --out target/pil
 
