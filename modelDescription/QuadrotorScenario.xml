@@ -20,6 +20,9 @@
     <Unit name="rad">
       <BaseUnit rad="1"/>
     </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
     <Unit name="rad/s2">
       <BaseUnit s="-2" rad="1"/>
     </Unit>
@@ -67,91 +70,105 @@
     <ScalarVariable name="tau_z" valueReference="9" description="controller yaw torque (for chatter)" causality="input" variability="continuous">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="x_ref" valueReference="10" description="reference x at the communication point" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="omega_1" valueReference="10" description="controller rotor 1 speed command (for rotor_jitter)" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_2" valueReference="11" description="controller rotor 2 speed command (for rotor_jitter)" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_3" valueReference="12" description="controller rotor 3 speed command (for rotor_jitter)" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_4" valueReference="13" description="controller rotor 4 speed command (for rotor_jitter)" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_ref" valueReference="14" description="reference x at the communication point" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="y_ref" valueReference="11" description="reference y at the communication point" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="y_ref" valueReference="15" description="reference y at the communication point" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="z_ref" valueReference="12" description="reference z (up) at the communication point" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_ref" valueReference="16" description="reference z (up) at the communication point" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="psi_ref" valueReference="13" description="reference yaw at the communication point" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="psi_ref" valueReference="17" description="reference yaw at the communication point" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="d_x" valueReference="14" description="disturbance acceleration d1 on x (disturbance_gain times the profile; 0 if disturbance is false)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="d_x" valueReference="18" description="disturbance acceleration d1 on x (disturbance_gain times the profile; 0 if disturbance is false)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="d_y" valueReference="15" description="disturbance acceleration d2 on y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="d_y" valueReference="19" description="disturbance acceleration d2 on y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="d_z" valueReference="16" description="disturbance acceleration d3 on z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="d_z" valueReference="20" description="disturbance acceleration d3 on z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="d_phi" valueReference="17" description="disturbance acceleration d4 on roll" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="d_phi" valueReference="21" description="disturbance acceleration d4 on roll" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="d_theta" valueReference="18" description="disturbance acceleration d5 on pitch" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="d_theta" valueReference="22" description="disturbance acceleration d5 on pitch" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="d_psi" valueReference="19" description="disturbance acceleration d6 on yaw" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="d_psi" valueReference="23" description="disturbance acceleration d6 on yaw" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="ise.x" valueReference="20" description="sum over the steps of e_x^2 h, e = reference(t_k) - x (rectangle rule)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ise.x" valueReference="24" description="sum over the steps of e_x^2 h, e = reference(t_k) - x (rectangle rule)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m2.s"/>
     </ScalarVariable>
-    <ScalarVariable name="ise.y" valueReference="21" description="sum over the steps of e_y^2 h" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ise.y" valueReference="25" description="sum over the steps of e_y^2 h" causality="output" variability="continuous" initial="calculated">
       <Real unit="m2.s"/>
     </ScalarVariable>
-    <ScalarVariable name="ise.z" valueReference="22" description="sum over the steps of e_z^2 h" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ise.z" valueReference="26" description="sum over the steps of e_z^2 h" causality="output" variability="continuous" initial="calculated">
       <Real unit="m2.s"/>
     </ScalarVariable>
-    <ScalarVariable name="chatter" valueReference="23" description="mean over the steps k &gt;= 1 with t_k &gt;= chatter_start of |dtau_x| + |dtau_y| + |dtau_z| between consecutive steps (0 before any)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="chatter" valueReference="27" description="mean over the steps k &gt;= 1 with t_k &gt;= chatter_start of |dtau_x| + |dtau_y| + |dtau_z| between consecutive steps (0 before any)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="peak_tilt" valueReference="24" description="max over the steps of acos(cos(phi) cos(theta))" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="peak_tilt" valueReference="28" description="max over the steps of acos(cos(phi) cos(theta))" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="max_error" valueReference="25" description="max over the steps and x, y, z of |e|" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="max_error" valueReference="29" description="max over the steps and x, y, z of |e|" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="rms.x" valueReference="26" description="sqrt(mean e_x^2) over the steps with t_k &gt;= rms_start (0 before any)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rms.x" valueReference="30" description="sqrt(mean e_x^2) over the steps with t_k &gt;= rms_start (0 before any)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="rms.y" valueReference="27" description="sqrt(mean e_y^2) over the steps with t_k &gt;= rms_start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rms.y" valueReference="31" description="sqrt(mean e_y^2) over the steps with t_k &gt;= rms_start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="rms.z" valueReference="28" description="sqrt(mean e_z^2) over the steps with t_k &gt;= rms_start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rms.z" valueReference="32" description="sqrt(mean e_z^2) over the steps with t_k &gt;= rms_start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="peak_thrust" valueReference="29" description="max over the steps of the thrust input (0 before any)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="peak_thrust" valueReference="33" description="max over the steps of the thrust input (0 before any)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="scenario" valueReference="30" description="1 paper (helix + paper disturbances), 2 hover at (0, 0, 1), 3 step (0, 0, 0) -&gt; (1, 1, 1) at t = 1 s, 4 figure-eight x = sin(0.5t), y = 0.5 sin(t), z = 1, 5 gusts (hover + eight 1-cosine gusts)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rms.norm" valueReference="34" description="sqrt(mean |e|^2) over the steps with t_k &gt;= rms_start, |e| the position error norm (tuning protocol 2&apos;s f1 term; 0 before any)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor_jitter" valueReference="35" description="mean over the steps k &gt;= 1 with t_k &gt;= chatter_start of the sum over the rotors of |d omega_i| between consecutive steps (rotor-speed mode&apos;s chatter; 0 before any)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="scenario" valueReference="36" description="1 paper (helix + paper disturbances), 2 hover at (0, 0, 1), 3 step (0, 0, 0) -&gt; (1, 1, 1) at t = 1 s, 4 figure-eight x = sin(0.5t), y = 0.5 sin(t), z = 1, 5 gusts (hover + eight 1-cosine gusts)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="disturbance" valueReference="31" description="output the scenario&apos;s disturbance profile (false: zeros)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="disturbance" valueReference="37" description="output the scenario&apos;s disturbance profile (false: zeros)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="disturbance_gain" valueReference="32" description="multiplies the disturbance profile" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="disturbance_gain" valueReference="38" description="multiplies the disturbance profile" causality="parameter" variability="tunable" initial="exact">
       <Real start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="chatter_start" valueReference="33" description="start of the chatter window" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="chatter_start" valueReference="39" description="start of the chatter window" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="rms_start" valueReference="34" description="start of the RMS window" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rms_start" valueReference="40" description="start of the RMS window" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="10"/>
     </ScalarVariable>
-    <ScalarVariable name="stop_time" valueReference="35" description="the scenario&apos;s default stop time (paper and figure8 40 s, hover and step 10 s, gusts 20 s); the metrics cover the steps actually done" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="stop_time" valueReference="41" description="the scenario&apos;s default stop time (paper and figure8 40 s, hover and step 10 s, gusts 20 s); the metrics cover the steps actually done" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="11" dependencies=""/>
-      <Unknown index="12" dependencies=""/>
-      <Unknown index="13" dependencies=""/>
-      <Unknown index="14" dependencies=""/>
       <Unknown index="15" dependencies=""/>
       <Unknown index="16" dependencies=""/>
       <Unknown index="17" dependencies=""/>
@@ -168,29 +185,37 @@
       <Unknown index="28" dependencies=""/>
       <Unknown index="29" dependencies=""/>
       <Unknown index="30" dependencies=""/>
+      <Unknown index="31" dependencies=""/>
+      <Unknown index="32" dependencies=""/>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
+      <Unknown index="35" dependencies=""/>
+      <Unknown index="36" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="11" dependencies="31"/>
-      <Unknown index="12" dependencies="31"/>
-      <Unknown index="13" dependencies="31"/>
-      <Unknown index="14" dependencies="31"/>
-      <Unknown index="15" dependencies="31 32 33"/>
-      <Unknown index="16" dependencies="31 32 33"/>
-      <Unknown index="17" dependencies="31 32 33"/>
-      <Unknown index="18" dependencies="31 32 33"/>
-      <Unknown index="19" dependencies="31 32 33"/>
-      <Unknown index="20" dependencies="31 32 33"/>
-      <Unknown index="21" dependencies=""/>
-      <Unknown index="22" dependencies=""/>
-      <Unknown index="23" dependencies=""/>
-      <Unknown index="24" dependencies=""/>
+      <Unknown index="15" dependencies="37"/>
+      <Unknown index="16" dependencies="37"/>
+      <Unknown index="17" dependencies="37"/>
+      <Unknown index="18" dependencies="37"/>
+      <Unknown index="19" dependencies="37 38 39"/>
+      <Unknown index="20" dependencies="37 38 39"/>
+      <Unknown index="21" dependencies="37 38 39"/>
+      <Unknown index="22" dependencies="37 38 39"/>
+      <Unknown index="23" dependencies="37 38 39"/>
+      <Unknown index="24" dependencies="37 38 39"/>
       <Unknown index="25" dependencies=""/>
       <Unknown index="26" dependencies=""/>
       <Unknown index="27" dependencies=""/>
       <Unknown index="28" dependencies=""/>
       <Unknown index="29" dependencies=""/>
       <Unknown index="30" dependencies=""/>
-      <Unknown index="36" dependencies="31"/>
+      <Unknown index="31" dependencies=""/>
+      <Unknown index="32" dependencies=""/>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
+      <Unknown index="35" dependencies=""/>
+      <Unknown index="36" dependencies=""/>
+      <Unknown index="42" dependencies="37"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -165,7 +165,7 @@ fn plant_steps_allocate_nothing() {
 
 #[test]
 fn scenario_steps_allocate_nothing() {
-    let vin = vrs::<Scenario, 10>(&SCENARIO_INPUTS);
+    let vin = vrs::<Scenario, 14>(&SCENARIO_INPUTS);
     let inputs = |k: usize, v: &mut [f64]| {
         let t = k as f64 * H;
         for (i, x) in v.iter_mut().enumerate() {

@@ -12,10 +12,11 @@ use quadrotor_fmu::models::{Controller, Plant, Scenario};
 
 const POSE: [&str; 6] = ["x", "y", "z", "phi", "theta", "psi"];
 const COMMAND: [&str; 4] = ["thrust", "tau_x", "tau_y", "tau_z"];
+const ROTORS: [&str; 4] = ["omega_1", "omega_2", "omega_3", "omega_4"];
 const PROFILE: [&str; 10] = [
     "x_ref", "y_ref", "z_ref", "psi_ref", "d_x", "d_y", "d_z", "d_phi", "d_theta", "d_psi",
 ];
-const METRICS: [&str; 10] = [
+const METRICS: [&str; 12] = [
     "ise.x",
     "ise.y",
     "ise.z",
@@ -26,6 +27,8 @@ const METRICS: [&str; 10] = [
     "rms.y",
     "rms.z",
     "peak_thrust",
+    "rms.norm",
+    "rotor_jitter",
 ];
 
 fn reals(f: &Fmu, vrs: &[u32]) -> Vec<f64> {
@@ -103,18 +106,19 @@ fn metrics_after_four_steps_equal_the_hand_computation() {
     assert_eq!(f.set_real(vr::<Scenario>("rms_start"), 1.0), OK);
     f.init();
     let inputs = vrs::<Scenario>(&[
-        "x", "y", "z", "phi", "theta", "psi", "thrust", "tau_x", "tau_y", "tau_z",
+        "x", "y", "z", "phi", "theta", "psi", "thrust", "tau_x", "tau_y", "tau_z", "omega_1",
+        "omega_2", "omega_3", "omega_4",
     ]);
     let metrics = vrs::<Scenario>(&METRICS);
     // Before any step every metric is 0.
-    assert_eq!(reals(&f, &metrics), [0.0; 10]);
+    assert_eq!(reals(&f, &metrics), [0.0; 12]);
     #[rustfmt::skip]
-    let rows: [[f64; 10]; 4] = [
-        // x,   y,    z,   phi, theta, psi, f,    tau_x, tau_y, tau_z
-        [1.0,  0.0,  0.0, 0.0, 0.0,   0.0, 20.0, 1.0,   0.0,   0.0],  // e = (−1, 0, 1)
-        [0.0, -1.0,  1.0, 0.3, 0.0,   0.2, 25.0, -1.0,  2.0,   0.5],  // e = (0, 1, 0)
-        [2.0,  0.0,  0.5, 0.0, -0.1,  0.0, 22.0, -1.0,  2.0,   0.5],  // e = (−2, 0, 0.5)
-        [0.0,  0.5,  1.0, 0.0, 0.0,   0.0, 21.0, 0.0,   0.0,   0.0],  // e = (0, −0.5, 0)
+    let rows: [[f64; 14]; 4] = [
+        // x,   y,    z,   phi, theta, psi, f,    tau_x, tau_y, tau_z, omega_1..4
+        [1.0,  0.0,  0.0, 0.0, 0.0,   0.0, 20.0, 1.0,   0.0,   0.0,   400.0, 400.0, 400.0, 400.0],  // e = (−1, 0, 1)
+        [0.0, -1.0,  1.0, 0.3, 0.0,   0.2, 25.0, -1.0,  2.0,   0.5,   401.0, 398.0, 400.0, 400.5],  // e = (0, 1, 0)
+        [2.0,  0.0,  0.5, 0.0, -0.1,  0.0, 22.0, -1.0,  2.0,   0.5,   401.0, 398.0, 400.0, 400.5],  // e = (−2, 0, 0.5)
+        [0.0,  0.5,  1.0, 0.0, 0.0,   0.0, 21.0, 0.0,   0.0,   0.0,   400.0, 400.0, 400.0, 400.0],  // e = (0, −0.5, 0)
     ];
     for (k, row) in rows.iter().enumerate() {
         set_reals(&f, &inputs, row);
@@ -135,6 +139,10 @@ fn metrics_after_four_steps_equal_the_hand_computation() {
     assert!((m[8] - 0.125f64.sqrt()).abs() < 1e-15);
     // Peak thrust 25.
     assert_eq!(m[9], 25.0);
+    // RMS of |e| over k = 2, 3: |e|² = 4 + 0.25 and 0.25, mean 2.25, root 1.5.
+    assert_eq!(m[10], 1.5);
+    // Rotor jitter over k = 1, 2, 3: (1 + 2 + 0 + 0.5) + 0 + (1 + 2 + 0 + 0.5) = 7, mean 7/3.
+    assert!((m[11] - 7.0 / 3.0).abs() < 1e-13, "{}", m[11]);
 }
 
 /// One logged step: `(t_k, reference, pose, command)`.
@@ -161,9 +169,11 @@ fn closed_loop_metrics_equal_the_pure_rust_loop() {
     let scen_d = vrs::<Scenario>(&["d_x", "d_y", "d_z", "d_phi", "d_theta", "d_psi"]);
     let mut scen_in = vrs::<Scenario>(&POSE);
     scen_in.extend(vrs::<Scenario>(&COMMAND));
+    scen_in.extend(vrs::<Scenario>(&ROTORS));
     let mut ctrl_in = vrs::<Controller>(&["x_ref", "y_ref", "z_ref", "psi_ref"]);
     ctrl_in.extend(vrs::<Controller>(&POSE));
     let ctrl_out = vrs::<Controller>(&COMMAND);
+    let ctrl_rotors = vrs::<Controller>(&ROTORS);
     let mut plant_in = vrs::<Plant>(&COMMAND);
     plant_in.extend(vrs::<Plant>(&[
         "d_x", "d_y", "d_z", "d_phi", "d_theta", "d_psi",
@@ -176,9 +186,10 @@ fn closed_loop_metrics_equal_the_pure_rust_loop() {
         let d = reals(&scen, &scen_d);
         set_reals(&ctrl, &ctrl_in, &[r.clone(), y.clone()].concat());
         let u = reals(&ctrl, &ctrl_out);
+        let w = reals(&ctrl, &ctrl_rotors);
         set_reals(&plant, &plant_in, &[u.clone(), d].concat());
-        set_reals(&scen, &scen_in, &[y.clone(), u.clone()].concat());
-        log.push((scen.t, r, y, u));
+        set_reals(&scen, &scen_in, &[y.clone(), u.clone(), w.clone()].concat());
+        log.push((scen.t, r, y, [u, w].concat()));
         assert_eq!(plant.step(h), OK);
         assert_eq!(ctrl.step(h), OK);
         assert_eq!(scen.step(h), OK);
@@ -187,6 +198,7 @@ fn closed_loop_metrics_equal_the_pure_rust_loop() {
     // The metrics from the log, in the model's order of operations: bit for bit.
     let (mut ise, mut max_error, mut peak_tilt, mut peak_thrust) = ([0.0; 3], 0.0f64, 0.0f64, 0.0);
     let (mut rms_sum, mut rms_n, mut chatter_sum, mut chatter_n) = ([0.0; 3], 0, 0.0, 0);
+    let mut jitter_sum = 0.0;
     for (k, (t, r, y, u)) in log.iter().enumerate() {
         for i in 0..3 {
             let e = r[i] - y[i];
@@ -206,6 +218,10 @@ fn closed_loop_metrics_equal_the_pure_rust_loop() {
         if k > 0 && *t >= chatter_start {
             let v = &log[k - 1].3;
             chatter_sum += (u[1] - v[1]).abs() + (u[2] - v[2]).abs() + (u[3] - v[3]).abs();
+            jitter_sum += (u[4] - v[4]).abs()
+                + (u[5] - v[5]).abs()
+                + (u[6] - v[6]).abs()
+                + (u[7] - v[7]).abs();
             chatter_n += 1;
         }
     }
@@ -218,6 +234,10 @@ fn closed_loop_metrics_equal_the_pure_rust_loop() {
     assert_eq!(m[5], max_error);
     assert_eq!(m[6..9], rms_sum.map(|s| (s / rms_n as f64).sqrt()));
     assert_eq!(m[9], peak_thrust);
+    let norm = ((rms_sum[0] + rms_sum[1] + rms_sum[2]) / rms_n as f64).sqrt();
+    assert_eq!(m[10], norm);
+    assert_eq!(m[11], jitter_sum / chatter_n as f64);
+    assert!(m[11] > 0.0);
     // The loop is the pure-Rust loop up to the rounding of the accumulated time (t_k = k·h
     // there), which the sliding-mode loops amplify to ~1e-14.
     let rust = run_paper(
@@ -302,7 +322,7 @@ fn start_time_sets_the_first_communication_point() {
         reals(&f, &vrs::<Scenario>(&PROFILE)),
         expected(Kind::Paper, 0.0)
     );
-    assert_eq!(reals(&f, &vrs::<Scenario>(&METRICS)), [0.0; 10]);
+    assert_eq!(reals(&f, &vrs::<Scenario>(&METRICS)), [0.0; 12]);
 }
 
 #[test]

@@ -261,7 +261,7 @@ pub fn core_loop(kind: i32, steps: usize, h: f64) -> [f64; 3] {
 pub struct Loop3Vrs {
     pub two: LoopVrs,
     pub scen_out: [u32; 10],
-    pub scen_in: [u32; 10],
+    pub scen_in: [u32; 14],
     pub ise: [u32; 3],
 }
 
@@ -270,7 +270,7 @@ impl Default for Loop3Vrs {
         Loop3Vrs {
             two: LoopVrs::default(),
             scen_out: vrs::<Scenario, 10>(&SCENARIO_OUTPUTS),
-            scen_in: vrs::<Scenario, 10>(&SCENARIO_INPUTS),
+            scen_in: vrs::<Scenario, 14>(&SCENARIO_INPUTS),
             ise: vrs::<Scenario, 3>(&["ise.x", "ise.y", "ise.z"]),
         }
     }
@@ -292,7 +292,7 @@ pub fn fmi_loop3(
     let mut cin = [0.0; 16];
     let mut cmd = [0.0; 8];
     let mut pin = [0.0; 14];
-    let mut sin = [0.0; 10];
+    let mut sin = [0.0; 14];
     for _ in 0..steps {
         scen.get(&v.scen_out, &mut rd);
         plant.get(&v.two.plant_out, &mut y);
@@ -304,7 +304,7 @@ pub fn fmi_loop3(
         pin[8..].copy_from_slice(&rd[4..]);
         plant.set(&v.two.plant_in, &pin);
         sin[..6].copy_from_slice(&y[..6]);
-        sin[6..].copy_from_slice(&cmd[..4]);
+        sin[6..].copy_from_slice(&cmd);
         scen.set(&v.scen_in, &sin);
         plant.step(h);
         ctrl.step(h);

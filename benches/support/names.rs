@@ -49,7 +49,8 @@ pub const PLANT_INPUTS: [&str; 14] = [
 pub const SCENARIO_OUTPUTS: [&str; 10] = [
     "x_ref", "y_ref", "z_ref", "psi_ref", "d_x", "d_y", "d_z", "d_phi", "d_theta", "d_psi",
 ];
-/// Scenario inputs: pose, then thrust and torques.
-pub const SCENARIO_INPUTS: [&str; 10] = [
-    "x", "y", "z", "phi", "theta", "psi", "thrust", "tau_x", "tau_y", "tau_z",
+/// Scenario inputs: pose, then thrust and torques, then the commanded rotor speeds.
+pub const SCENARIO_INPUTS: [&str; 14] = [
+    "x", "y", "z", "phi", "theta", "psi", "thrust", "tau_x", "tau_y", "tau_z", "omega_1",
+    "omega_2", "omega_3", "omega_4",
 ];

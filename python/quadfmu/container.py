@@ -14,7 +14,7 @@ Container (FMI 2.0 co-simulation, no master of ours)
   * Links: every input of an embedded FMU is fed by the one output of another embedded FMU with
     the same name and type (scenario ``x_ref y_ref z_ref psi_ref`` → controller, scenario ``d_*``
     → plant, plant pose and rates → sensor, plant pose → scenario, controller
-    ``thrust tau_* omega_*`` → plant, controller ``thrust tau_*`` → scenario), except that an
+    ``thrust tau_* omega_*`` → plant and → scenario), except that an
     input ``<name>`` of a model in :data:`MEASURING` (the controller) is fed by an output
     ``measured.<name>`` where one exists (sensor ``measured.x`` … ``measured.psi_dot`` →
     controller ``x`` … ``psi_dot``): the controller sees the measured pose, the scenario's

@@ -158,6 +158,15 @@ def rms(error: np.ndarray, t: np.ndarray, start: float) -> np.ndarray:
     return np.sqrt(np.mean(np.square(window), axis=0))
 
 
+def rms_norm(error: np.ndarray, t: np.ndarray, start: float) -> float:
+    """RMS of the error norm |e| over samples with t >= start (the scenario FMU's ``rms.norm``,
+    tuning protocol 2's f1 term): sqrt(mean_k sum_i e_k,i²); NaN without samples."""
+    window = error[t >= start]
+    if window.size == 0:
+        return float("nan")
+    return float(np.sqrt(np.mean(np.sum(np.square(window), axis=1))))
+
+
 def tilt(phi: np.ndarray, theta: np.ndarray) -> np.ndarray:
     """Tilt angle acos(cos phi cos theta) of the body z axis from vertical (rad)."""
     return np.arccos(np.clip(np.cos(phi) * np.cos(theta), -1.0, 1.0))
@@ -177,6 +186,13 @@ def chatter(torque: np.ndarray, t: np.ndarray, start: float = CHATTER_START) -> 
     step = np.sum(np.abs(np.diff(torque, axis=0)), axis=1)
     window = step[t[1:] >= start]
     return float(np.mean(window)) if window.size else 0.0
+
+
+def rotor_jitter(omega: np.ndarray, t: np.ndarray, start: float = CHATTER_START) -> float:
+    """The rotor-speed analogue of :func:`chatter` (design §9): mean over t_k >= start, k >= 1,
+    of sum_i |omega_i,k - omega_i,k-1| over the (N, 4) commanded rotor speeds [rad/s per step];
+    the scenario FMU's ``rotor_jitter``."""
+    return chatter(omega, t, start)
 
 
 def control_effort(command: np.ndarray, hover_thrust: float, step: float) -> dict[str, float]:

@@ -73,14 +73,14 @@ CONTROLLER_PARAMETERS: tuple[str, ...] = ("mass", "g", "motor_tau", "l", "C_T", 
     f"{c}.b0" for c in CHANNELS)
 CONTROLLER_BOOLEANS: tuple[str, ...] = ("gravity_ff", "allocation")
 
-#: QuadrotorScenario: its inputs (the plant's pose, the controller's command) in the order the
-#: loop sets them, and the outputs it reads at each communication point.
-SCENARIO_INPUTS: tuple[str, ...] = POSE + COMMAND
+#: QuadrotorScenario: its inputs (the plant's pose, the controller's command and rotor speeds)
+#: in the order the loop sets them, and the outputs it reads at each communication point.
+SCENARIO_INPUTS: tuple[str, ...] = POSE + COMMAND + ROTOR_SPEEDS
 SCENARIO_OUTPUTS: tuple[str, ...] = REFERENCE + DISTURBANCE
 #: Its online metrics (outputs; the metrics of the steps done).
 ONLINE_METRICS: tuple[str, ...] = (
     "ise.x", "ise.y", "ise.z", "chatter", "peak_tilt", "max_error", "rms.x", "rms.y", "rms.z",
-    "peak_thrust",
+    "peak_thrust", "rms.norm", "rotor_jitter",
 )
 
 #: Controller selector values (the controller FMU's ``controller`` parameter).

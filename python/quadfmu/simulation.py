@@ -17,7 +17,8 @@ Order at each communication point t_k (t_k computed as ``k*h``, never accumulate
 5. ``controller.getReal(thrust tau_x tau_y tau_z + logged extras)``
 6. ``plant.setReal(thrust tau_x tau_y tau_z omega_1..4 + d(t_k))`` (the plant uses the rotor
    speeds only in its rotor-speed input mode, ``plant.input_mode``)
-7. ``scenario.setReal(pose + thrust tau_x tau_y tau_z)`` (its online metrics sample them)
+7. ``scenario.setReal(pose + thrust tau_x tau_y tau_z omega_1..4)`` (its online metrics sample
+   them: the rotor speeds for ``rotor_jitter``)
 8. log the row for t_k
 9. ``plant.doStep(t_k, h)``, ``controller.doStep(t_k, h)``, ``sensor.doStep(t_k, h)`` (draws the
    next sample's noise), ``scenario.doStep(t_k, t_{k+1} - t_k)``
@@ -605,7 +606,7 @@ class CoSimulation:
                 p_set(pc, p_in.vrs, p_in.n, p_in.buffer)
                 if scen:
                     s_in_vals[:n_pose] = p_vals[:n_pose]
-                    s_in_vals[n_pose:] = c_vals[:4]
+                    s_in_vals[n_pose:] = c_vals[:8]  # thrust, torques, rotor speeds
                     stage = 7
                     s_set(sc, s_in.vrs, s_in.n, s_in.buffer)
                 plant_log[k] = p_vals
@@ -636,7 +637,7 @@ class CoSimulation:
             (self.controller, "fmi2SetReal(reference, pose, rates)"),
             (self.controller, "fmi2GetReal(outputs)"),
             (self.plant, "fmi2SetReal(thrust, torques, rotor speeds, disturbances)"),
-            (self.scenario_fmu, "fmi2SetReal(pose, thrust, torques)"),
+            (self.scenario_fmu, "fmi2SetReal(pose, thrust, torques, rotor speeds)"),
             (self.plant, "fmi2DoStep"),
             (self.controller, "fmi2DoStep"),
             (self.sensor_fmu, "fmi2DoStep"),

@@ -41,7 +41,7 @@ _BOXES: Mapping[str, tuple[float, float, float, float]] = {
 #: (x, y of the first line, text-anchor, +1 stacking down / -1 up) and names per label line.
 _ROUTES: Mapping[tuple[str, str], tuple[tuple[float, float, float, float], tuple[float, float, str, int], int]] = {
     (SCENARIO_FMU, CONTROLLER_FMU): ((100, 80, 100, 300), (108, 170, "start", 1), 2),
-    (CONTROLLER_FMU, SCENARIO_FMU): ((250, 300, 250, 80), (258, 170, "start", 1), 2),
+    (CONTROLLER_FMU, SCENARIO_FMU): ((250, 300, 250, 80), (258, 170, "start", 1), 4),
     (PLANT_FMU, SCENARIO_FMU): ((690, 300, 690, 80), (698, 170, "start", 1), 3),
     (SCENARIO_FMU, PLANT_FMU): ((840, 80, 840, 300), (848, 150, "start", 1), 2),
     (CONTROLLER_FMU, PLANT_FMU): ((320, 320, 620, 320), (470, 290, "middle", -1), 4),

@@ -230,14 +230,17 @@ const SCENARIO_ABOUT: &str = concat!(
     "<code class=\"var\">disturbance_gain</code> scales them.</p>",
     "<p>Outputs: <code>x_ref y_ref z_ref psi_ref</code> (to the controller), ",
     "<code>d_x … d_psi</code> (to the plant) and the metrics. Inputs: the plant's pose ",
-    "<code>x y z phi theta psi</code> and the controller's <code>thrust tau_x tau_y tau_z</code>.</p>"
+    "<code>x y z phi theta psi</code> and the controller's <code>thrust tau_x tau_y tau_z</code> ",
+    "and <code>omega_1 … omega_4</code>.</p>"
 );
 
 const SCENARIO_METRICS: &str = concat!(
     "<pre>",
     "ise.x = Σ (x_ref(t_k) − x_k)²·h over the steps t_k ∈ [0, stop)   (likewise y, z)\n",
     "chatter = mean over t_k ≥ chatter_start, k ≥ 1, of |Δτx| + |Δτy| + |Δτz| between steps\n",
+    "rotor_jitter = mean over the same steps of Σ_i |Δω_i|   (rotor-speed mode's chatter, rad/s)\n",
     "rms.x = sqrt(mean (x_ref − x)²) over t_k ≥ rms_start;  peak_tilt = max acos(cφ·cθ)\n",
+    "rms.norm = sqrt(mean |e|²) over t_k ≥ rms_start, |e| the position error norm\n",
     "max_error = max |e| over x, y, z;  peak_thrust = max thrust",
     "</pre>",
     "<p>Windows: <code class=\"var\">chatter_start</code> (3 s), <code class=\"var\">rms_start</code> ",
@@ -245,7 +248,10 @@ const SCENARIO_METRICS: &str = concat!(
     "<code class=\"var\">ise.z</code> <code class=\"var\">chatter</code> ",
     "<code class=\"var\">peak_tilt</code> <code class=\"var\">max_error</code> ",
     "<code class=\"var\">rms.x</code> <code class=\"var\">rms.y</code> <code class=\"var\">rms.z</code> ",
-    "<code class=\"var\">peak_thrust</code>; 0 while a window has no sample.</p>"
+    "<code class=\"var\">peak_thrust</code> <code class=\"var\">rms.norm</code> ",
+    "<code class=\"var\">rotor_jitter</code>; 0 while a window has no sample. Tuning protocol 2 ",
+    "(design §9) reads its objectives from them: f1 from <code>rms.norm</code>, f2 from ",
+    "<code>chatter</code> (<code>rotor_jitter</code> in rotor-speed mode).</p>"
 );
 
 const SCENARIO_SAMPLING: &str = concat!(

@@ -5,7 +5,7 @@
 //! No direct feedthrough. After `fmi2DoStep(t, h)` (and before the first step, at the start
 //! time) the outputs are the reference and disturbance at the communication point `t + h`, and
 //! the metrics over the samples taken so far. `fmi2DoStep(t_k, h)` takes the sample at `t_k`: the
-//! reference at `t_k` against the pose input and the command input held at `t_k`
+//! reference at `t_k` against the pose input and the command (and rotor speed) inputs held at `t_k`
 //! ([`quadcore::scenario::OnlineMetrics`]).
 
 use std::sync::OnceLock;
@@ -31,9 +31,11 @@ pub struct Scenario {
     windows: MetricWindows,
     /// The communication point the outputs refer to.
     time: f64,
-    /// Inputs: pose `[x, y, z, φ, θ, ψ]` and command `[f, τx, τy, τz]`.
+    /// Inputs: pose `[x, y, z, φ, θ, ψ]`, command `[f, τx, τy, τz]` and the commanded rotor
+    /// speeds `[ϖ1..ϖ4]`.
     pose: [f64; 6],
     command: [f64; 4],
+    omega: [f64; 4],
     metrics: OnlineMetrics,
     /// Outputs at `time`.
     reference: Reference,
@@ -52,6 +54,7 @@ impl Default for Scenario {
             time: 0.0,
             pose: [0.0; 6],
             command: [0.0; 4],
+            omega: [0.0; 4],
             metrics: OnlineMetrics::default(),
             reference: Reference::default(),
             d: [0.0; 6],
@@ -92,6 +95,10 @@ fn table() -> Variables<Scenario> {
     input!(t, "tau_x", "N.m", "controller roll torque (for chatter)"; command[1]);
     input!(t, "tau_y", "N.m", "controller pitch torque (for chatter)"; command[2]);
     input!(t, "tau_z", "N.m", "controller yaw torque (for chatter)"; command[3]);
+    input!(t, "omega_1", "rad/s", "controller rotor 1 speed command (for rotor_jitter)"; omega[0]);
+    input!(t, "omega_2", "rad/s", "controller rotor 2 speed command (for rotor_jitter)"; omega[1]);
+    input!(t, "omega_3", "rad/s", "controller rotor 3 speed command (for rotor_jitter)"; omega[2]);
+    input!(t, "omega_4", "rad/s", "controller rotor 4 speed command (for rotor_jitter)"; omega[3]);
     // Outputs at the communication point: functions of time only (the start time in
     // Initialization Mode: the independent variable, implicit in the XML); the metrics are 0
     // until the first step.
@@ -119,6 +126,8 @@ fn table() -> Variables<Scenario> {
     t.output("rms.y", Some("m"), "sqrt(mean e_y^2) over the steps with t_k >= rms_start", none, |m| m.metrics.rms()[1]);
     t.output("rms.z", Some("m"), "sqrt(mean e_z^2) over the steps with t_k >= rms_start", none, |m| m.metrics.rms()[2]);
     t.output("peak_thrust", Some("N"), "max over the steps of the thrust input (0 before any)", none, |m| m.metrics.peak_thrust);
+    t.output("rms.norm", Some("m"), "sqrt(mean |e|^2) over the steps with t_k >= rms_start, |e| the position error norm (tuning protocol 2's f1 term; 0 before any)", none, |m| m.metrics.rms_norm());
+    t.output("rotor_jitter", Some("rad/s"), "mean over the steps k >= 1 with t_k >= chatter_start of the sum over the rotors of |d omega_i| between consecutive steps (rotor-speed mode's chatter; 0 before any)", none, |m| m.metrics.rotor_jitter());
     // Parameters.
     let fixed = Variability::Fixed;
     integer!(t, "scenario", fixed, "1 paper (helix + paper disturbances), 2 hover at (0, 0, 1), 3 step (0, 0, 0) -> (1, 1, 1) at t = 1 s, 4 figure-eight x = sin(0.5t), y = 0.5 sin(t), z = 1, 5 gusts (hover + eight 1-cosine gusts)"; code);
@@ -164,7 +173,15 @@ impl Model for Scenario {
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), ModelError> {
         let mut next = self.metrics;
         let r = self.kind.reference(t);
-        next.sample(&self.windows, t, h, &r, &self.pose, &self.command);
+        next.sample(
+            &self.windows,
+            t,
+            h,
+            &r,
+            &self.pose,
+            &self.command,
+            &self.omega,
+        );
         if !next.is_finite() {
             return Err(ModelError {
                 variable: None,

@@ -89,7 +89,8 @@ def test_wiring_comes_from_the_model_descriptions(fmu_dir):
         + [(P, n, S, n) for n in pose]
         + [(C, n, P, n) for n in ["thrust", "tau_x", "tau_y", "tau_z", "omega_1", "omega_2",
                                   "omega_3", "omega_4"]]
-        + [(C, n, S, n) for n in ["thrust", "tau_x", "tau_y", "tau_z"]]
+        + [(C, n, S, n) for n in ["thrust", "tau_x", "tau_y", "tau_z", "omega_1", "omega_2",
+                                  "omega_3", "omega_4"]]
     )
     assert sorted(map(tuple, d["link"])) == sorted(expected)
     assert d["fmu"] == [M, C, S, P] and d["sequential"] and d["step_size"] == INNER_STEP

@@ -19,7 +19,8 @@ from quadfmu.scenarios import SCENARIO_CODES, scenario_stop
 
 REFERENCE = ["x_ref", "y_ref", "z_ref", "psi_ref"]
 DISTURBANCE = ["d_x", "d_y", "d_z", "d_phi", "d_theta", "d_psi"]
-INPUTS = ["x", "y", "z", "phi", "theta", "psi", "thrust", "tau_x", "tau_y", "tau_z"]
+INPUTS = ["x", "y", "z", "phi", "theta", "psi", "thrust", "tau_x", "tau_y", "tau_z",
+          "omega_1", "omega_2", "omega_3", "omega_4"]
 
 
 @pytest.fixture(scope="module")
@@ -112,12 +113,7 @@ def test_online_metrics_equal_python_metrics(scenario_fmu, paper_log):
     fmu = Scenario(scenario_fmu, chatter_start=1.0, rms_start=2.5)
     try:
         feed(fmu, r)
-        got = dict(zip(
-            ["ise.x", "ise.y", "ise.z", "chatter", "peak_tilt", "max_error", "rms.x", "rms.y",
-             "rms.z", "peak_thrust"],
-            fmu.get(["ise.x", "ise.y", "ise.z", "chatter", "peak_tilt", "max_error", "rms.x",
-                     "rms.y", "rms.z", "peak_thrust"]),
-        ))
+        got = dict(zip(ONLINE_METRICS, fmu.get(list(ONLINE_METRICS))))
     finally:
         fmu.close()
     want = {
@@ -127,10 +123,14 @@ def test_online_metrics_equal_python_metrics(scenario_fmu, paper_log):
         "max_error": float(np.max(np.abs(err))),
         **{f"rms.{a}": v for a, v in zip("xyz", metrics.rms(err, t, 2.5))},
         "peak_thrust": float(np.max(r.col("thrust"))),
+        "rms.norm": metrics.rms_norm(err, t, 2.5),
+        "rotor_jitter": metrics.rotor_jitter(r.cols(("omega_1", "omega_2", "omega_3", "omega_4")),
+                                             t, start=1.0),
     }
+    assert set(want) == set(ONLINE_METRICS)
     for name, value in want.items():
         assert got[name] == pytest.approx(value, rel=1e-9, abs=0.0), name
-    assert want["chatter"] > 0.0 and want["peak_tilt"] > 0.1
+    assert want["chatter"] > 0.0 and want["peak_tilt"] > 0.1 and want["rotor_jitter"] > 0.0
 
 
 def test_default_windows_equal_compute_metrics(scenario_fmu, paper_log):
@@ -156,7 +156,11 @@ def test_the_loops_own_scenario_fmu_gives_the_same_metrics(paper_log):
     want = {**{f"ise.{a}": m["ise"][a] for a in "xyz"}, "chatter": m["chatter"],
             "peak_tilt": m["peak_tilt_rad"], "peak_thrust": m["peak_thrust"],
             "max_error": max(m["max_abs_error"].values()),
-            **{f"rms.{a}": m["rms"][a] for a in "xyz"}}
+            **{f"rms.{a}": m["rms"][a] for a in "xyz"},
+            "rms.norm": metrics.rms_norm(metrics.tracking_error(paper_log), paper_log.t, 2.5),
+            "rotor_jitter": metrics.rotor_jitter(paper_log.cols(
+                ("omega_1", "omega_2", "omega_3", "omega_4")), paper_log.t)}
+    assert set(want) == set(ONLINE_METRICS)
     for name, value in want.items():
         assert online[name] == pytest.approx(value, rel=1e-9, abs=0.0), name
     assert m["rms"]["window"] == [2.5, 5.0] and online["rms.x"] > 0  # rms_start set to stop/2

@@ -313,6 +313,10 @@ impl Default for MetricWindows {
 /// * `peak_tilt = max_k acos(clamp(cos φ_k·cos θ_k, −1, 1))` (rad);
 /// * `max_error = max_k max_i |e_{k,i}|`;
 /// * `rms[i] = sqrt(mean e_{k,i}²)` over the samples with `t_k ≥ rms_start`, 0 without any;
+/// * `rms_norm = sqrt(mean |e_k|²)`, the RMS of the position error norm over the same samples
+///   (tuning protocol 2's f1 term, design §9), 0 without any;
+/// * rotor jitter = mean over the chatter window's samples of `Σ_i |ϖ_{k,i} − ϖ_{k−1,i}|`, the
+///   commanded rotor speeds (design §9, rad/s per step), 0 without any;
 /// * `peak_thrust = max_k f_k` (0 before the first sample).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct OnlineMetrics {
@@ -326,13 +330,17 @@ pub struct OnlineMetrics {
     chatter_samples: u64,
     /// Torques of the previous sample (valid when `samples > 0`).
     prev_tau: [f64; 3],
+    jitter_sum: f64,
+    /// Rotor speeds of the previous sample (valid when `samples > 0`).
+    prev_omega: [f64; 4],
     rms_sum: [f64; 3],
     rms_samples: u64,
 }
 
 impl OnlineMetrics {
     /// Take the sample at `t` held for the step `h`: reference `r`, pose
-    /// `[x, y, z, φ, θ, ψ]`, command `[f, τx, τy, τz]`.
+    /// `[x, y, z, φ, θ, ψ]`, command `[f, τx, τy, τz]`, commanded rotor speeds `omega`.
+    #[allow(clippy::too_many_arguments)]
     pub fn sample(
         &mut self,
         w: &MetricWindows,
@@ -341,6 +349,7 @@ impl OnlineMetrics {
         r: &Reference,
         pose: &[f64; 6],
         command: &[f64; 4],
+        omega: &[f64; 4],
     ) {
         let in_rms = t >= w.rms_start;
         for (i, (&reference, &position)) in r.pos.iter().zip(pose).enumerate() {
@@ -361,6 +370,10 @@ impl OnlineMetrics {
             self.chatter_sum += libm::fabs(tau[0] - self.prev_tau[0])
                 + libm::fabs(tau[1] - self.prev_tau[1])
                 + libm::fabs(tau[2] - self.prev_tau[2]);
+            self.jitter_sum += libm::fabs(omega[0] - self.prev_omega[0])
+                + libm::fabs(omega[1] - self.prev_omega[1])
+                + libm::fabs(omega[2] - self.prev_omega[2])
+                + libm::fabs(omega[3] - self.prev_omega[3]);
             self.chatter_samples += 1;
         }
         self.peak_thrust = if self.samples == 0 {
@@ -369,6 +382,7 @@ impl OnlineMetrics {
             self.peak_thrust.max(command[0])
         };
         self.prev_tau = tau;
+        self.prev_omega = *omega;
         self.samples += 1;
     }
 
@@ -378,6 +392,27 @@ impl OnlineMetrics {
             0.0
         } else {
             self.chatter_sum / self.chatter_samples as f64
+        }
+    }
+
+    /// Mean rotor-speed change per sample in the chatter window, rad/s (0 without any sample
+    /// in it).
+    pub fn rotor_jitter(&self) -> f64 {
+        if self.chatter_samples == 0 {
+            0.0
+        } else {
+            self.jitter_sum / self.chatter_samples as f64
+        }
+    }
+
+    /// RMS of the error norm `|e|` over the RMS window (0 without any sample in it):
+    /// `sqrt(Σ_k |e_k|² / n)`, i.e. `sqrt(rms_x² + rms_y² + rms_z²)`.
+    pub fn rms_norm(&self) -> f64 {
+        if self.rms_samples == 0 {
+            0.0
+        } else {
+            let s = self.rms_sum[0] + self.rms_sum[1] + self.rms_sum[2];
+            libm::sqrt(s / self.rms_samples as f64)
         }
     }
 
@@ -395,6 +430,7 @@ impl OnlineMetrics {
     pub fn is_finite(&self) -> bool {
         self.ise.iter().chain(&self.rms_sum).all(|v| v.is_finite())
             && self.chatter_sum.is_finite()
+            && self.jitter_sum.is_finite()
             && self.peak_thrust.is_finite()
             && self.max_error.is_finite()
     }
@@ -512,7 +548,9 @@ mod tests {
         };
         let mut m = OnlineMetrics::default();
         assert_eq!((m.chatter(), m.rms()), (0.0, [0.0; 3]));
-        // t = 0, h = 0.5: e = (1, 0, 2) − (0, 0, 1) = (1, 0, 1); τ = (1, 0, 0), f = 20.
+        assert_eq!((m.rotor_jitter(), m.rms_norm()), (0.0, 0.0));
+        // t = 0, h = 0.5: e = (1, 0, 2) − (0, 0, 1) = (1, 0, 1); τ = (1, 0, 0), f = 20;
+        // ϖ = (100, 100, 100, 100).
         m.sample(
             &w,
             0.0,
@@ -520,8 +558,10 @@ mod tests {
             &r,
             &pose(0.0, 0.0, 1.0, 0.0, 0.0),
             &[20.0, 1.0, 0.0, 0.0],
+            &[100.0; 4],
         );
-        // t = 0.5: e = (1, 1, 0) with pose (0, −1, 2); τ = (−1, 2, 0.5), f = 25; tilt φ = 0.3.
+        // t = 0.5: e = (1, 1, 0) with pose (0, −1, 2); τ = (−1, 2, 0.5), f = 25; tilt φ = 0.3;
+        // ϖ = (110, 90, 100, 100).
         m.sample(
             &w,
             0.5,
@@ -529,8 +569,9 @@ mod tests {
             &r,
             &pose(0.0, -1.0, 2.0, 0.3, 0.0),
             &[25.0, -1.0, 2.0, 0.5],
+            &[110.0, 90.0, 100.0, 100.0],
         );
-        // t = 1.0: e = (−2, 0, 0.5) with pose (3, 0, 1.5); τ = (−1, 2, 0.5), f = 22.
+        // t = 1.0: e = (−2, 0, 0.5) with pose (3, 0, 1.5); τ = (−1, 2, 0.5), f = 22; ϖ held.
         m.sample(
             &w,
             1.0,
@@ -538,8 +579,9 @@ mod tests {
             &r,
             &pose(3.0, 0.0, 1.5, 0.0, -0.1),
             &[22.0, -1.0, 2.0, 0.5],
+            &[110.0, 90.0, 100.0, 100.0],
         );
-        // t = 1.5: e = (0, 0.5, 0); τ = (0, 0, 0).
+        // t = 1.5: e = (0, 0.5, 0); τ = (0, 0, 0); ϖ = (100, 100, 103, 97).
         m.sample(
             &w,
             1.5,
@@ -547,6 +589,7 @@ mod tests {
             &r,
             &pose(1.0, -0.5, 2.0, 0.0, 0.0),
             &[22.0, 0.0, 0.0, 0.0],
+            &[100.0, 100.0, 103.0, 97.0],
         );
         assert_eq!(m.samples, 4);
         // ISE x = (1 + 1 + 4 + 0)·0.5 = 3; y = (0 + 1 + 0 + 0.25)·0.5 = 0.625;
@@ -560,6 +603,12 @@ mod tests {
         assert!((rms[0] - 2f64.sqrt()).abs() < 1e-15);
         assert!((rms[1] - 0.125f64.sqrt()).abs() < 1e-15);
         assert!((rms[2] - 0.125f64.sqrt()).abs() < 1e-15);
+        // RMS of |e| over the same two samples: |e|² = 4 + 0.25 and 0.25, mean 2.25, root 1.5
+        // (= sqrt(rms_x² + rms_y² + rms_z²) = sqrt(2 + 0.125 + 0.125)).
+        assert_eq!(m.rms_norm(), 1.5);
+        // Rotor jitter over k = 1, 2, 3: 10 + 10 + 0 + 0 = 20, 0, 10 + 10 + 3 + 3 = 26;
+        // mean 46/3.
+        assert!((m.rotor_jitter() - 46.0 / 3.0).abs() < 1e-14);
         // Peak tilt: acos(cos 0.3) = 0.3; max |e| = 2; peak thrust 25.
         assert!((m.peak_tilt - 0.3).abs() < 1e-15);
         assert_eq!(m.max_error, 2.0);
@@ -576,25 +625,59 @@ mod tests {
         let r = Reference::default();
         let mut m = OnlineMetrics::default();
         // The first sample has no predecessor: no chatter even inside the window.
-        m.sample(&w, 0.0, 1e-3, &r, &[0.0; 6], &[-3.0, 5.0, 0.0, 0.0]);
-        assert_eq!(m.chatter(), 0.0);
+        m.sample(
+            &w,
+            0.0,
+            1e-3,
+            &r,
+            &[0.0; 6],
+            &[-3.0, 5.0, 0.0, 0.0],
+            &[7.0; 4],
+        );
+        assert_eq!((m.chatter(), m.rotor_jitter()), (0.0, 0.0));
         // Negative thrusts: the peak is the largest of them, not 0.
         assert_eq!(m.peak_thrust, -3.0);
-        m.sample(&w, 1e-3, 1e-3, &r, &[0.0; 6], &[-4.0, 4.0, 1.0, -1.0]);
+        m.sample(
+            &w,
+            1e-3,
+            1e-3,
+            &r,
+            &[0.0; 6],
+            &[-4.0, 4.0, 1.0, -1.0],
+            &[8.0, 7.0, 5.0, 7.0],
+        );
         // |4 − 5| + |1 − 0| + |−1 − 0| = 3 over one sample.
         assert_eq!(m.chatter(), 3.0);
+        // |8 − 7| + 0 + |5 − 7| + 0 = 3 over the same sample.
+        assert_eq!(m.rotor_jitter(), 3.0);
         assert_eq!(m.peak_thrust, -3.0);
         // Nothing in the RMS window yet.
-        assert_eq!(m.rms(), [0.0; 3]);
+        assert_eq!((m.rms(), m.rms_norm()), ([0.0; 3], 0.0));
         // A window that starts later ignores the earlier changes but uses the sample before it.
         let late = MetricWindows {
             chatter_start: 1e-3,
             rms_start: 0.0,
         };
         let mut m = OnlineMetrics::default();
-        m.sample(&late, 0.0, 1e-3, &r, &[0.0; 6], &[0.0, 5.0, 0.0, 0.0]);
-        m.sample(&late, 1e-3, 1e-3, &r, &[0.0; 6], &[0.0, 4.0, 0.0, 0.0]);
-        assert_eq!(m.chatter(), 1.0);
+        m.sample(
+            &late,
+            0.0,
+            1e-3,
+            &r,
+            &[0.0; 6],
+            &[0.0, 5.0, 0.0, 0.0],
+            &[9.0; 4],
+        );
+        m.sample(
+            &late,
+            1e-3,
+            1e-3,
+            &r,
+            &[0.0; 6],
+            &[0.0, 4.0, 0.0, 0.0],
+            &[9.0, 9.5, 9.0, 9.0],
+        );
+        assert_eq!((m.chatter(), m.rotor_jitter()), (1.0, 0.5));
         // Tilt of a level vehicle is 0; cos·cos = cos²(π) = 1 too (clamped acos).
         m.sample(
             &late,
@@ -610,6 +693,7 @@ mod tests {
                 0.0,
             ],
             &[0.0; 4],
+            &[9.0; 4],
         );
         assert!(m.peak_tilt.abs() < 1e-7);
     }
