@@ -193,28 +193,42 @@ def build_parser() -> argparse.ArgumentParser:
                        help="results directory (default robustness/<vehicle>/)")
     rob_p.add_argument("--json", action="store_true", help="print the summary as JSON")
     tune_p = sub.add_parser("tune", help="tuning of one controller through the FMU variables "
-                            "(CMA-ES on Dask)")
+                            "(protocol 2: NSGA-II over noisy cases and a vehicle spread, on Dask)")
     tune_p.add_argument("--controller", type=controller_id, required=True,
                         help="cgnftsmc|nftsmc|pdeso|pid or 1-4")
+    tune_p.add_argument("--protocol", type=int, choices=(1, 2), default=2,
+                        help="design §9's tuning protocol: 2 (default: two objectives over the "
+                             "six noisy training cases, a Pareto front) or 1 (the retired "
+                             "single-case ISE tuner, for the record only)")
     tune_p.add_argument("--budget", type=_positive_int, required=True,
-                        help="closed-loop evaluations")
+                        help="candidates (protocol 2: at least one generation, --population)")
     tune_p.add_argument("--seed", type=int, required=True, help="optimiser seed")
+    tune_p.add_argument("--population", type=_positive_int, default=None,
+                        help="protocol 2: NSGA-II population (default 50)")
     _sweep_options(tune_p)
     tune_p.add_argument("--resume", action="store_true",
                         help="continue the evaluation log of an interrupted run")
     tune_p.add_argument("--stop", type=float, default=None,
-                        help="horizon [s] (default: the scenario's, 40; shorter only for tests)")
+                        help="horizon of every case [s] (protocol 2: default 30, at least 20; "
+                             "protocol 1: the scenario's, 40)")
+    tune_p.add_argument("--allow-short", action="store_true",
+                        help="protocol 2: allow --stop below 20 s (tests only)")
     tune_p.add_argument("--vehicle", default=None, metavar="NAME",
-                        help="tune for a vehicle preset vehicles/NAME.json (writes "
-                             "tuning/NAME/<controller>.json)")
+                        help="tune for a vehicle preset vehicles/NAME.json (writes under "
+                             "<out>/NAME/)")
     tune_p.add_argument("--json", action="store_true",
                         help="print the tuned set's document on stdout and nothing else")
     tune_p.add_argument("--loop-fmu", type=Path, default=None,
                         help="the closed-loop FMU (default target/fmu/QuadrotorLoop.fmu)")
     tune_p.add_argument("--log", type=Path, default=None,
-                        help="evaluation log (default results/tune/<controller>.jsonl)")
+                        help="evaluation log (default <out>/[NAME/]<controller>.p2.jsonl; "
+                             "protocol 1: <controller>.jsonl)")
     tune_p.add_argument("--out", type=Path, default=None,
-                        help="where <controller>.json and .ssv go (default tuning/)")
+                        help="where <controller>.json, .front.json and .ssv go (default "
+                             "results/tune/; the committed tuning/ only with --force)")
+    tune_p.add_argument("--force", action="store_true",
+                        help="allow writing into the committed tuning/ directory (says what "
+                             "it replaced)")
     return parser
 
 
@@ -522,22 +536,164 @@ def cmd_crosscheck(args: argparse.Namespace) -> int:
     return 0 if cmp.agrees() else 1
 
 
+def _tune_out(args: argparse.Namespace, sub: tuple[str, ...]) -> Path:
+    """``--out`` (default results/tune/) with the vehicle's sub-folder; the committed tuning/
+    only with ``--force`` (checked before anything runs)."""
+    root = repo_root()
+    base = args.out if args.out is not None else root / "results" / "tune"
+    out = base.joinpath(*sub)
+    committed = (root / "tuning").resolve()
+    target = out.resolve()
+    if (target == committed or committed in target.parents) and not args.force:
+        raise QuadFmuError(f"--out {base} is the committed tuning/ directory; add --force to "
+                           "replace its sets (the default is results/tune/)")
+    return out
+
+
+def _tune_log(args: argparse.Namespace, out: Path, sub: tuple[str, ...], name: str) -> Path:
+    """``--log``, else ``<out>/<name>``; never in the committed tuning/ (results/tune/ then)."""
+    if args.log is not None:
+        return args.log
+    committed = (repo_root() / "tuning").resolve()
+    target = out.resolve()
+    if target == committed or committed in target.parents:
+        return repo_root().joinpath("results", "tune", *sub, name)
+    return out / name
+
+
+def _replacing(paths: Sequence[Path]) -> list[str]:
+    """What the files about to be written replace (protocol, seed, budget), for --force."""
+    import json
+
+    out = []
+    for p in paths:
+        if not p.is_file():
+            continue
+        what = ""
+        if p.suffix == ".json":
+            try:
+                doc = json.loads(p.read_text())
+                what = (f" (protocol {doc.get('protocol', 1)}, seed {doc.get('seed')}, "
+                        f"budget {doc.get('budget')})")
+            except (OSError, ValueError):
+                pass
+        out.append(f"{p}{what}")
+    return out
+
+
 def cmd_tune(args: argparse.Namespace) -> int:
-    """``tune``: design §9 tuning of one controller; writes tuning/<controller>.json and .ssv."""
+    """``tune``: design §9 tuning of one controller (protocol 2 by default); writes
+    results/tune/[<vehicle>/]<controller>.json, .front.json and .ssv."""
+    if args.protocol == 1:
+        return _cmd_tune_protocol1(args)
+    import time
+
+    from .sweep import CaseBatchSpec, make_runner
+    from .tune import EvaluationLog, TuneError, cpu_count, search_space, write_ssv
+    from . import tune2
+
+    t0 = time.perf_counter()
+    key = controller_key(args.controller)
+    population = tune2.popsize(args.population)
+    if population < 2:
+        raise TuneError("--population must be at least 2")
+    if args.budget < population:
+        raise TuneError(f"--budget {args.budget} is below one generation of NSGA-II (population "
+                        f"{population})")
+    stop = tune2.check_stop(args.stop if args.stop is not None else tune2.DEFAULT_STOP,
+                            args.allow_short)
+    vehicle = _vehicle(args)
+    sub = () if vehicle is None else (vehicle.name,)
+    out = _tune_out(args, sub)
+    loop_fmu = args.loop_fmu or _fmu_dir(args) / f"{LOOP_FMU}.fmu"
+    controller_path, plant_path = fmu_paths(_fmu_dir(args))
+    starts = {n: v.start for n, v in controller_variables(controller_path).items()}
+    plant_starts = {n: v.start for n, v in controller_variables(plant_path).items()}
+    preset = dict(vehicle.plant) if vehicle is not None else {}
+    if vehicle is not None:
+        starts = vehicle.controller_starts(starts)
+    nominal = {k: float(preset.get(k, plant_starts[k])) for k in tune2.SCALED}
+    rotor = int(preset.get("input_mode", plant_starts.get("input_mode", 1))) == 2
+    space = search_space(key, starts, fixed=dict(vehicle.controller) if vehicle is not None else ())
+    base = vehicle.assignments() if vehicle is not None else ()
+    cases = tune2.training_cases(stop, nominal, base)
+    spec = CaseBatchSpec.from_path(loop_fmu, cases)
+    log_path = _tune_log(args, out, sub, f"{key}.p2.jsonl")
+    head = tune2.header(space, args.seed, stop, population, sub[0] if sub else None, cases, rotor)
+    if not args.resume and log_path.is_file() and log_path.stat().st_size > 0:
+        raise TuneError(f"{log_path} exists: continue it with --resume, or remove it (or use "
+                        "another --log)")
+    workers = cpu_count() if args.workers is None else args.workers
+    runner = make_runner(spec, workers, args.scheduler)
+    try:
+        log = EvaluationLog(log_path, head, args.resume, keys=tune2.RESUME_KEYS)
+    except BaseException:
+        runner.close()
+        raise
+    try:
+        result = tune2.tune(space, runner, args.budget, args.seed, log, rotor,
+                            population=population,
+                            progress=not args.json and sys.stderr.isatty())
+    except KeyboardInterrupt:
+        print(f"quadfmu: interrupted; {len(log.records)} candidates are in {log_path}; "
+              "continue with --resume", file=sys.stderr)
+        return 130
+    finally:
+        log.close()
+        runner.close()
+    common = dict(budget=args.budget, seed=args.seed, stop=stop, population=population,
+                  rotor=rotor, cases=cases, workers=runner.description,
+                  wall=time.perf_counter() - t0)
+    paths = [out / f"{key}.json", out / f"{key}.front.json", out / f"{key}.ssv"]
+    replaced = _replacing(paths) if args.force else []
+    v = None if vehicle is None else {"name": vehicle.name, "plant": dict(vehicle.plant),
+                                      "controller": dict(vehicle.controller)}
+    front = tune2.front_document(result, **common)
+    if v is not None:
+        front["vehicle"] = v
+    out.mkdir(parents=True, exist_ok=True)
+    write_json(front, paths[1])  # the front even when no member qualifies for shipping
+    try:
+        shipped = tune2.shipped_document(result, **common)
+    except TuneError as err:
+        raise TuneError(f"{err}; wrote the front {paths[1]}") from None
+    if v is not None:
+        shipped["vehicle"] = v
+    write_json(shipped, paths[0])
+    write_ssv(paths[2], shipped["parameters"], f"{key} tuned, protocol 2 (seed {args.seed}, "
+              f"{args.budget} candidates)")
+    if args.json:
+        print(dumps(shipped))
+        return 0
+    d = shipped["defaults"]
+    unit = "rad/s/step rotor jitter" if rotor else "N·m/step chatter"
+    print(f"{CONTROLLER_LABELS[args.controller]} (protocol 2): f1 = {shipped['f1'] * 1e3:.4g} mm, "
+          f"f2 = {shipped['f2']:.4g} {unit} (trial {shipped['trial']}); defaults "
+          f"{d['f1'] * 1e3:.4g} mm, {d['f2']:.4g}; front of {len(front['members'])} of "
+          f"{front['evaluated']} candidates ({front['feasible']} feasible); "
+          f"{result.evaluated} evaluated, {result.replayed} from the log")
+    for r in replaced:
+        print(f"replaced {r}")
+    print(f"wrote {paths[0]}, {paths[1]} and {paths[2]}")
+    return 0
+
+
+def _cmd_tune_protocol1(args: argparse.Namespace) -> int:
+    """``tune --protocol 1``: the retired single-case tuner (design §9), for the record."""
     from .sweep import EvaluatorSpec, make_runner
     from .tune import EvaluationLog, cpu_count, header, search_space, summary, tune, write_ssv
 
     key = controller_key(args.controller)
-    root = repo_root()
     loop_fmu = args.loop_fmu or _fmu_dir(args) / f"{LOOP_FMU}.fmu"
     starts = {n: v.start for n, v in controller_variables(fmu_paths(_fmu_dir(args))[0]).items()}
     vehicle = _vehicle(args)
     sub = () if vehicle is None else (vehicle.name,)
+    out = _tune_out(args, sub)
     if vehicle is not None:
         starts = vehicle.controller_starts(starts)
     space = search_space(key, starts, fixed=dict(vehicle.controller) if vehicle is not None else ())
     stop = args.stop if args.stop is not None else scenario_stop("paper", _fmu_dir(args))
-    log_path = args.log or root.joinpath("results", "tune", *sub, f"{key}.jsonl")
+    log_path = _tune_log(args, out, sub, f"{key}.jsonl")
     workers = cpu_count() if args.workers is None else args.workers
     base = vehicle.assignments() if vehicle is not None else ()
     spec = EvaluatorSpec.from_path(loop_fmu, scenario=1, stop=stop, base=base)
@@ -558,10 +714,11 @@ def cmd_tune(args: argparse.Namespace) -> int:
     if vehicle is not None:
         doc["vehicle"] = {"name": vehicle.name, "plant": dict(vehicle.plant),
                           "controller": dict(vehicle.controller)}
-    out = args.out if args.out is not None else root.joinpath("tuning", *sub)
+    paths = [out / f"{key}.json", out / f"{key}.ssv"]
+    replaced = _replacing(paths) if args.force else []
     out.mkdir(parents=True, exist_ok=True)
-    json_path = write_json(doc, out / f"{key}.json")
-    write_ssv(out / f"{key}.ssv", doc["parameters"], f"{key} tuned (seed {args.seed}, "
+    json_path = write_json(doc, paths[0])
+    write_ssv(paths[1], doc["parameters"], f"{key} tuned (seed {args.seed}, "
               f"{args.budget} evaluations)")
     if args.json:
         print(dumps(doc))
@@ -571,7 +728,9 @@ def cmd_tune(args: argparse.Namespace) -> int:
               f"chatter {doc['chatter']:.4g} N·m/step, best of {args.budget} "
               f"(trial {doc['best_trial']}); {result.evaluated} evaluated, "
               f"{result.replayed} from the log")
-        print(f"wrote {json_path} and {out / (key + '.ssv')}")
+        for r in replaced:
+            print(f"replaced {r}")
+        print(f"wrote {json_path} and {paths[1]}")
     return 0
 
 

@@ -33,7 +33,7 @@ from dataclasses import dataclass, field
 from fractions import Fraction
 from importlib import metadata
 from pathlib import Path
-from typing import Any, Callable, Collection, Mapping
+from typing import Any, Callable, Collection, Mapping, Sequence
 
 from .errors import QuadFmuError
 from .names import CHANNELS, CONTROLLERS
@@ -186,25 +186,41 @@ def read_log(path: Path) -> dict[int, dict[str, Any]]:
         except json.JSONDecodeError:
             if i == len(lines) - 1:
                 break
-            raise TuneError(f"{path}: line {i + 1} is not JSON") from None
-        records[int(rec["trial"])] = rec
+            raise TuneError(f"{path}: line {i + 1} is not JSON (a corrupt log)") from None
+        try:
+            records[int(rec["trial"])] = rec
+        except (TypeError, KeyError, ValueError):
+            raise TuneError(f"{path}: line {i + 1} is not an evaluation record (a corrupt log)") from None
     return records
 
 
 class EvaluationLog:
-    """Append-only JSON-lines log (one line per evaluation, flushed at once)."""
+    """Append-only JSON-lines log (one line per evaluation, flushed at once), its header beside
+    it (``<log>.header.json``: the protocol and what must match for ``--resume``)."""
 
-    def __init__(self, path: Path, header: Mapping[str, Any], resume: bool) -> None:
+    #: Protocol 1's header entries a resumed log must share with the run.
+    KEYS = ("protocol", "controller", "seed", "stop", "scenario", "vehicle", "space", "popsize")
+
+    def __init__(self, path: Path, header: Mapping[str, Any], resume: bool,
+                 keys: Sequence[str] = KEYS) -> None:
         self.path = path
         self.records: dict[int, dict[str, Any]] = {}
         header_path = path.with_suffix(".header.json")
         if resume and path.exists():
-            self.records = read_log(path)
-            old = json.loads(header_path.read_text()) if header_path.exists() else {}
-            for key in ("controller", "seed", "stop", "scenario", "vehicle", "space", "popsize"):
+            try:
+                old = json.loads(header_path.read_text())
+            except FileNotFoundError:
+                raise TuneError(f"{path}: cannot resume: its header {header_path} is missing") from None
+            except (OSError, json.JSONDecodeError) as err:
+                raise TuneError(f"{path}: cannot resume: its header {header_path} is "
+                                f"unreadable ({err})") from None
+            if not isinstance(old, dict):
+                raise TuneError(f"{path}: cannot resume: its header {header_path} is not an object")
+            old.setdefault("protocol", 1)  # protocol-1 logs before the header said so
+            for key in keys:
                 if old.get(key) != header.get(key):
-                    raise TuneError(f"{path}: cannot resume, {key} differs "
-                                    f"(log {old.get(key)!r}, now {header.get(key)!r})")
+                    raise TuneError(_mismatch(path, key, old.get(key), header.get(key)))
+            self.records = read_log(path)
             # Drop a torn last line so appends start on a fresh line.
             path.write_text("".join(json.dumps(r) + "\n" for _, r in sorted(self.records.items())))
         else:
@@ -220,6 +236,21 @@ class EvaluationLog:
 
     def close(self) -> None:
         self._file.close()
+
+
+def _mismatch(path: Path, key: str, old: Any, new: Any) -> str:
+    """The one line saying why a log cannot be resumed by this run."""
+    if key == "protocol":
+        return (f"{path}: cannot resume: it is a protocol-{old} log and this run is protocol "
+                f"{new} (use another --log, or --protocol {old})")
+    if key == "controller":
+        return f"{path}: cannot resume: it tunes {old}, this run {new}"
+    if key == "vehicle":
+        return (f"{path}: cannot resume: it tunes for vehicle {old or 'paper'}, this run for "
+                f"{new or 'paper'}")
+    if key in ("space", "cases"):
+        return f"{path}: cannot resume: its {key} differs from this run's (another FMU or preset?)"
+    return f"{path}: cannot resume, {key} differs (log {old!r}, now {new!r})"
 
 
 # ---------------------------------------------------------------------------------------- runner
@@ -369,6 +400,7 @@ def header(space: SearchSpace, seed: int, stop: float, scenario: str,
            vehicle: str | None = None) -> dict[str, Any]:
     """What must match for ``--resume``."""
     return {
+        "protocol": 1,
         "controller": space.controller, "seed": seed, "stop": stop, "scenario": scenario,
         "vehicle": vehicle,
         "space": [[d.name, d.kind, d.low, d.high, d.default] for d in space.dimensions],
@@ -383,6 +415,7 @@ def summary(result: TuneResult, budget: int, seed: int, stop: float, workers: st
                         f"in {budget} evaluations")
     m = result.best_metrics or {}
     return {
+        "protocol": 1,
         "controller": result.controller,
         "parameters": result.space.assignments(result.best_point),
         "objective": result.best_value,

@@ -1,4 +1,5 @@
-"""The design §9 tuner (``python -m quadfmu tune``): tiny budgets and short horizons only.
+"""The design §9 protocol-1 tuner (``python -m quadfmu tune --protocol 1``, kept for the record):
+tiny budgets and short horizons only. Protocol 2: test_tune2.py.
 
 Needs target/fmu/QuadrotorLoop.fmu (``./build-fmu``).
 """
@@ -181,7 +182,8 @@ def _cli(*args, timeout=300):
 
 
 def test_cli_tune_writes_json_and_ssv_that_run_applies(fmu_dir, loop_fmu, tmp_path):
-    r = _cli("tune", "--controller", "pdeso", "--budget", "6", "--seed", "2", "--workers", "0",
+    r = _cli("tune", "--protocol", "1", "--controller", "pdeso", "--budget", "6", "--seed", "2",
+             "--workers", "0",
              "--stop", str(STOP), "--fmu-dir", str(fmu_dir), "--out", str(tmp_path),
              "--log", str(tmp_path / "log.jsonl"))
     assert r.returncode == 0, r.stderr
@@ -204,7 +206,8 @@ def test_cli_tune_writes_json_and_ssv_that_run_applies(fmu_dir, loop_fmu, tmp_pa
 
 def test_unreachable_scheduler_is_a_clear_error_within_seconds(fmu_dir, loop_fmu, tmp_path):
     t0 = time.monotonic()
-    r = _cli("tune", "--controller", "pid", "--budget", "4", "--seed", "1", "--scheduler",
+    r = _cli("tune", "--protocol", "1", "--controller", "pid", "--budget", "4", "--seed", "1",
+             "--scheduler",
              "tcp://127.0.0.1:9", "--fmu-dir", str(fmu_dir), "--out", str(tmp_path),
              "--log", str(tmp_path / "log.jsonl"), timeout=60)
     assert r.returncode == 2
