@@ -46,6 +46,9 @@ class FmuError(QuadFmuError):
         self.status = status
         self.log_message = log_message
         self.time = time
+        #: True when the loop's own exchange or step failed (a diverged run), False for a value
+        #: refused at set-up or by a scheduled change.
+        self.in_loop = False
         where = f" at t = {time:.6g} s" if time is not None else ""
         text = f"{fmu}: {function} returned {status_label(status)}{where}"
         if log_message:

@@ -1,5 +1,7 @@
-"""Gains files: ``tuning/<controller>.json`` (``{"controller", "parameters": {FMU variable name:
-value}, ...}``) applied to the controller FMU with ``--gains FILE``.
+"""Gains files: ``tuning/<controller>.json`` (``{"controller", "vehicle": {"name"}, "protocol",
+"parameters": {FMU variable name: value}, ...}``) applied to the controller FMU with
+``--gains FILE``. A set flies only the vehicle it records (``tuning/<vehicle>/`` for a preset's):
+applied to another it is refused.
 
 A file whose ``controller`` is null (``tuning/paper-table2.json``) applies to any controller. Names
 are the controller FMU's variable names; an unknown name is an error naming it and the file.
@@ -15,7 +17,7 @@ from typing import Any, Mapping, Sequence
 from .errors import ParameterError
 from .fmu import Variable
 from .names import CONTROLLER_LABELS, CONTROLLERS
-from .paths import repo_root
+from .paths import data_path
 
 
 @dataclass(frozen=True)
@@ -25,8 +27,11 @@ class Gains:
     path: Path
     controller: int | None
     parameters: tuple[tuple[str, Any], ...]
-    #: The vehicle preset the set was tuned for (``tuning/<vehicle>/``), None for the paper's.
-    vehicle: str | None = None
+    #: The vehicle preset the set is for (its ``"vehicle": {"name": ...}``; a file without one
+    #: is the paper vehicle's, as the sets of ``tuning/`` were before they recorded it).
+    vehicle: str = "paper"
+    #: The tuning protocol that made it (design §9; None: not tuned, e.g. the paper's Table 2).
+    protocol: int | None = None
 
     def assignments(self) -> tuple[tuple[str, Any], ...]:
         """``controller.NAME`` pairs for a run's start values (the ``controller`` selector
@@ -39,7 +44,7 @@ def gains_path(text: str) -> Path:
     path = Path(text)
     if path.suffix == ".json" or path.exists():
         return path
-    return repo_root() / "tuning" / f"{text}.json"
+    return data_path("tuning", f"{text}.json")
 
 
 def load_gains(path: Path, variables: Mapping[str, Variable] | None = None) -> Gains:
@@ -67,17 +72,25 @@ def load_gains(path: Path, variables: Mapping[str, Variable] | None = None) -> G
                 raise ParameterError(f"{path}: unknown controller variable {name!r}")
             if var.causality != "parameter":
                 raise ParameterError(f"{path}: {name!r} is an {var.causality}, not a parameter")
-    vehicle = doc.get("vehicle")
-    vehicle = vehicle.get("name") if isinstance(vehicle, dict) else None
-    return Gains(path, controller, tuple(params.items()), vehicle)
+    vehicle = doc.get("vehicle", {"name": "paper"})
+    vehicle = vehicle.get("name") if isinstance(vehicle, dict) else vehicle
+    if not isinstance(vehicle, str) or not vehicle:
+        raise ParameterError(f"{path}: \"vehicle\" must name the vehicle preset the set is for "
+                             f"({{\"name\": \"paper\"}}), got {doc.get('vehicle')!r}")
+    protocol = doc.get("protocol")
+    if protocol is not None and (isinstance(protocol, bool) or not isinstance(protocol, int)):
+        raise ParameterError(f"{path}: \"protocol\" is the tuning protocol's number (or null), "
+                             f"got {protocol!r}")
+    return Gains(path, controller, tuple(params.items()), vehicle, protocol)
 
 
 def check_vehicle(gains: "Gains", vehicle: str | None) -> None:
     """A set tuned for a vehicle flies only that vehicle (its gains assume its preset)."""
-    if gains.vehicle is not None and gains.vehicle != (vehicle or "paper"):
+    if gains.vehicle != (vehicle or "paper"):
         flown = f"--vehicle {vehicle}" if vehicle else "the paper's vehicle"
-        raise ParameterError(f"{gains.path}: tuned for vehicle {gains.vehicle!r}, not for "
-                             f"{flown}; add --vehicle {gains.vehicle}")
+        raise ParameterError(f"{gains.path} is a set for vehicle {gains.vehicle!r}, refused for "
+                             f"{flown}: fly it with --vehicle {gains.vehicle}, or use a set "
+                             f"for {vehicle or 'paper'}")
 
 
 def gains_for(gains: Sequence[Gains], controller: int) -> dict[str, Any]:

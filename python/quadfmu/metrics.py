@@ -150,6 +150,37 @@ def rms_start(stop: float, transient: float = 10.0) -> float:
     return transient if stop > transient else 0.5 * stop
 
 
+#: The Monte Carlo's failure rule (``quadfmu.robust``), applied to every run: an FMU error, a
+#: non-finite value, or |e| >= FAIL_ERROR m on any axis at t >= FAIL_AFTER s.
+FAIL_ERROR = 1.0
+FAIL_AFTER = 10.0
+
+
+def late_max_error(error: np.ndarray, t: np.ndarray, after: float = FAIL_AFTER) -> float:
+    """max |e| over every axis and the samples t >= ``after`` (0 when there are none)."""
+    late = error[t >= after]
+    return float(np.max(np.abs(late))) if late.size else 0.0
+
+
+def startup_peak(error: np.ndarray, t: np.ndarray, start: float) -> np.ndarray:
+    """max |e| per column over the start-up, the samples t < ``start`` (before the RMS window)."""
+    window = error[t < start]
+    if window.size == 0:
+        return np.full(error.shape[1], np.nan)
+    return np.max(np.abs(window), axis=0)
+
+
+def verdict(metrics: Mapping[str, Any]) -> str | None:
+    """Why a run fails the Monte Carlo's rule (non-finite values, |e| >= 1 m after 10 s), or
+    None when it passes (an FMU error is the third way, raised before there are metrics)."""
+    if not metrics["finite"]:
+        return "non-finite values in the log"
+    late = metrics["max_error_after_10s"]
+    if not late < FAIL_ERROR:
+        return f"|e| = {late:.3g} m after {FAIL_AFTER:g} s (the limit is {FAIL_ERROR:g} m)"
+    return None
+
+
 def rms(error: np.ndarray, t: np.ndarray, start: float) -> np.ndarray:
     """RMS per column over samples with t >= start."""
     window = error[t >= start]
@@ -230,6 +261,8 @@ def compute_metrics(result: RunResult, jumps: Sequence[float] = PAPER_JUMPS) -> 
         "ise": _per_axis(ise(err, h)),
         "iae": _per_axis(iae(err, h)),
         "rms": {**_per_axis(rms(err, t, start)), "window": [start, result.stop]},
+        "startup_peak_error": {**_per_axis(startup_peak(err, t, start)), "window": [0.0, start]},
+        "max_error_after_10s": late_max_error(err, t),
         "max_abs_error": _per_axis(np.max(np.abs(err), axis=0)) if len(err) else {},
         "peak_tilt_rad": float(np.max(tilt_rad)) if len(t) else float("nan"),
         "peak_tilt_deg": float(np.degrees(np.max(tilt_rad))) if len(t) else float("nan"),
@@ -247,6 +280,10 @@ def compute_metrics(result: RunResult, jumps: Sequence[float] = PAPER_JUMPS) -> 
             "ise": "sum_k e_k^2 h over t_k = k h in [0, stop)",
             "iae": "sum_k |e_k| h over t_k in [0, stop)",
             "rms": "sqrt(mean e_k^2) over t_k >= window[0] (10 s, or stop/2 if stop <= 10)",
+            "startup_peak_error": "max |e_k| per axis over t_k < window[1] (the start-up, "
+                                  "before the RMS window)",
+            "max_error_after_10s": "max |e_k| over the three axes and t_k >= 10 s (the Monte "
+                                   "Carlo's failure rule: >= 1 m fails)",
             "peak_tilt": "max acos(cos(phi) cos(theta))",
             "chatter": "mean over t_k in [3 s, stop), k >= 1, of |dtau_x|+|dtau_y|+|dtau_z| between "
                        "consecutive samples [N m per step]",

@@ -4,7 +4,8 @@ and the checks of the options that carry them.
 A name is looked up on the controller and the plant FMU (then on the scenario FMU, when the run
 has one and neither of the others declares the name). ``controller.NAME`` / ``plant.NAME`` /
 ``scenario.NAME`` pick the FMU explicitly; a name found on both without a prefix is an error
-that asks for the prefix. The value is converted by the variable's declared type (Real,
+that asks for the prefix, and so is an unprefixed name of one FMU that another has under a
+group (``k1``: the plant's drag coefficient, and the controller's gains ``x.k1`` … ``psi.k1``). The value is converted by the variable's declared type (Real,
 Integer, Boolean, String).
 """
 
@@ -17,7 +18,7 @@ from typing import Any, Iterable, Mapping
 
 from .errors import ParameterError
 from .fmu import Variable
-from .names import CONTROLLER_LABELS, CONTROLLERS
+from .names import CHANNELS, CONTROLLER_LABELS, CONTROLLERS
 
 #: Target keys, in lookup order (the scenario FMU only when the others lack the name).
 TARGETS: tuple[str, ...] = ("controller", "plant")
@@ -62,6 +63,7 @@ def resolve_name(name: str, tables: Mapping[str, Mapping[str, Variable]]) -> tup
         found = [(key, tables[key][name]) for key in FALLBACK_TARGETS
                  if key in tables and name in tables[key]]
     if len(found) == 1:
+        _refuse_suffix_clash(name, found[0][0], tables)
         return found[0]
     if len(found) > 1:
         options = " or ".join(f"{key}.{name}" for key, _ in found)
@@ -73,6 +75,25 @@ def resolve_name(name: str, tables: Mapping[str, Mapping[str, Variable]]) -> tup
     which = (f"neither the {' nor the '.join(keys)} FMU has it" if len(keys) <= 2 else
              f"none of the {', '.join(keys[:-1])} and {keys[-1]} FMUs has it")
     raise ParameterError(f"unknown variable {name!r} ({which}){_hint(name, keys, tables)}")
+
+
+def _refuse_suffix_clash(name: str, target: str,
+                         tables: Mapping[str, Mapping[str, Variable]]) -> None:
+    """An unprefixed ``name`` of one FMU that another FMU also has under a group
+    (``k1``: the plant's drag, and the controller's ``x.k1`` … ``psi.k1``) is refused, not
+    guessed: the prefix says which is meant."""
+    order = {c: i for i, c in enumerate(CHANNELS)}
+    clashes = {key: sorted((n for n in tables[key] if n.endswith(f".{name}")),
+                           key=lambda n: (order.get(n.split(".")[0], len(order)), n))
+               for key in tables if key != target}
+    clashes = {key: names for key, names in clashes.items() if names}
+    if not clashes:
+        return
+    others = "; ".join(f"the {key} FMU has {', '.join(names[:3])}"
+                       f"{', …' if len(names) > 3 else ''}" for key, names in clashes.items())
+    examples = " or ".join([f"{target}.{name}"] + [names[0] for names in clashes.values()])
+    raise ParameterError(f"variable {name!r} is ambiguous: the {target} FMU has {name!r}, and "
+                         f"{others}; write {examples}")
 
 
 def _hint(name: str, targets: Iterable[str], tables: Mapping[str, Mapping[str, Variable]]) -> str:

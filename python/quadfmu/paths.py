@@ -1,7 +1,19 @@
-"""Locating the repository root, the built FMUs and the quadsim binary."""
+"""Locating the repository root, the built FMUs, the shipped data and the quadsim binary.
+
+Where quadfmu finds its files, first match wins:
+
+* FMUs: ``fmu_dir=`` / ``--fmu-dir``; the environment variable ``QUADFMU_FMU_DIR``; in a source
+  checkout (the package under ``<repo>/python``), ``<repo>/target/fmu`` (``./build-fmu``);
+  else the FMUs the wheel carries (``quadfmu/data/fmu``, through ``importlib.resources``).
+* Gains sets (``tuning/``) and vehicle presets (``vehicles/``): the checkout's, else the
+  wheel's copies (``quadfmu/data/tuning``, ``quadfmu/data/vehicles``).
+* Results: ``results/`` under the checkout's root, else under the current directory.
+"""
 
 from __future__ import annotations
 
+import os
+from importlib import resources
 from pathlib import Path
 
 from .names import CONTROLLER_FMU, PLANT_FMU, SCENARIO_FMU, SENSOR_FMU
@@ -25,8 +37,48 @@ def repo_root(start: Path | None = None) -> Path:
     return origin
 
 
+#: The environment variable that names the directory of the FMUs (over the default).
+FMU_DIR_ENV = "QUADFMU_FMU_DIR"
+
+
+def source_root() -> Path | None:
+    """The repository root when this package is the checkout's (``<repo>/python/quadfmu``),
+    None when it is installed (a wheel in site-packages)."""
+    root = Path(__file__).resolve().parent.parent.parent
+    return root if _looks_like_root(root) else None
+
+
+def package_data(*parts: str) -> Path:
+    """A path in the data the wheel carries (``quadfmu/data/...``; may not exist)."""
+    return Path(str(resources.files("quadfmu").joinpath("data", *parts)))
+
+
+def data_path(*parts: str) -> Path:
+    """A shipped data file or directory (``tuning``, ``vehicles``, ...): the checkout's, else
+    the wheel's copy."""
+    root = source_root()
+    if root is not None:
+        return root.joinpath(*parts)
+    return package_data(*parts)
+
+
+def results_root() -> Path:
+    """Where results go by default: the checkout's root, else the current directory (each
+    command writes under ``<this>/results``)."""
+    return source_root() or Path.cwd()
+
+
 def default_fmu_dir() -> Path:
-    """``target/fmu`` under the repository root."""
+    """``$QUADFMU_FMU_DIR``, else the checkout's ``target/fmu``, else the wheel's FMUs."""
+    env = os.environ.get(FMU_DIR_ENV)
+    if env:
+        return Path(env)
+    root = source_root()
+    if root is not None:
+        return root / "target" / "fmu"
+    shipped = package_data("fmu")
+    if shipped.is_dir():
+        return shipped
     return repo_root() / "target" / "fmu"
 
 

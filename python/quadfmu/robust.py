@@ -24,14 +24,14 @@ from typing import Any, Callable, Mapping, Sequence
 import numpy as np
 
 from .errors import QuadFmuError
+from .metrics import FAIL_AFTER, FAIL_ERROR
 from .names import CONTROLLER_LABELS, CONTROLLERS, PLANT_DRAG as DRAG
 
 MASS_SPREAD = 0.3
 DRAG_RANGE = (0.5, 2.0)
 NOISE_SIGMAS = (1e-3, 1e-3)
-#: Failure: |e| ≥ FAIL_ERROR on any axis after FAIL_AFTER seconds.
-FAIL_ERROR = 1.0
-FAIL_AFTER = 10.0
+#: Failure: |e| ≥ FAIL_ERROR on any axis after FAIL_AFTER seconds (quadfmu.metrics, the rule
+#: ``run`` applies to every run too).
 
 
 def draw(seed: int, index: int, nominal: Mapping[str, float]) -> dict[str, Any]:
@@ -94,7 +94,7 @@ def run_sample(spec: PairSpec, fmu_dir: Path, sample: Mapping[str, Any],
                fmus: Any = None) -> dict[str, Any]:
     """One Monte Carlo run (on ``fmus``, a LoopFmus, when given): its metrics and whether it
     failed."""
-    from .metrics import compute_metrics, tracking_error
+    from .metrics import compute_metrics
     from .simulation import RunConfig, simulate
 
     values = {**spec.base, **{f"plant.{k}": v for k, v in sample["plant"].items()}}
@@ -103,8 +103,7 @@ def run_sample(spec: PairSpec, fmu_dir: Path, sample: Mapping[str, Any],
                        pose_noise=(*NOISE_SIGMAS, sample["noise_seed"]))
     result = simulate(config, fmus)
     m = compute_metrics(result)
-    late = tracking_error(result)[result.t >= FAIL_AFTER]
-    late_max = float(np.max(np.abs(late))) if late.size else 0.0
+    late_max = m["max_error_after_10s"]
     rotors = [c for c in result.columns if c.startswith("plant.rotor_")]
     rotor_range = ([float(result.cols(rotors).min()), float(result.cols(rotors).max())]
                    if rotors else None)

@@ -38,7 +38,9 @@ the controller as they are, the loop before QuadrotorSensor existed; no ``pose_n
 from __future__ import annotations
 
 import math
+import os
 import platform
+import re
 import sys
 from contextlib import ExitStack
 from ctypes import c_double, c_uint
@@ -207,6 +209,30 @@ class SimState:
     plant: Any
     scenario: Any = None
     sensor: Any = None
+
+
+def available_memory() -> int:
+    """Bytes of memory a run may allocate: MemAvailable (Linux), else the physical memory."""
+    try:
+        with open("/proc/meminfo") as f:
+            for line in f:
+                if line.startswith("MemAvailable:"):
+                    return int(line.split()[1]) * 1024
+    except (OSError, ValueError, IndexError):
+        pass
+    try:
+        return os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES")
+    except (ValueError, OSError, AttributeError):
+        return 2**34
+
+
+def _bytes(n: float) -> str:
+    """1.2 GB style."""
+    for unit in ("B", "kB", "MB", "GB", "TB", "PB"):
+        if n < 1000:
+            return f"{n:.3g} {unit}"
+        n /= 1000
+    return f"{n:.3g} EB"
 
 
 def number_of_steps(stop: float, step: float) -> int:
@@ -437,6 +463,7 @@ class CoSimulation:
                 s.set_value(s.variables["scenario"], self.scenario.code)
                 s.enter_initialization()
             self.stop, self.n_steps = self._horizon()
+            self._check_horizon()
             if s is not None:
                 s.set_value(s.variables["rms_start"], rms_start(self.stop))
             others = (self.controller, self.plant, self.sensor_fmu)
@@ -447,7 +474,10 @@ class CoSimulation:
                 self._fmu(a.target).set_value(a.variable, a.value)
             for fmu in others:
                 if fmu is not None:
-                    fmu.initialize()
+                    try:
+                        fmu.initialize()
+                    except FmuError as err:
+                        raise self._name_refused(err) from None
             if s is not None:
                 s.initialize()
             self._allocate()
@@ -457,6 +487,49 @@ class CoSimulation:
             else:
                 stack.pop_all()
         return self
+
+    def _check_horizon(self) -> None:
+        """Refuse, before any step, what the run could not honour: a step longer than the
+        horizon, a change at or after the stop time, a log that would not fit in memory."""
+        if self.h > self.stop * (1 + 1e-9):
+            raise ParameterError(f"step size {self.h:g} s is longer than the stop time "
+                                 f"{self.stop:g} s; choose step <= stop")
+        for c in self.config.changes:
+            if step_index(c.t, self.h) >= self.n_steps:
+                raise ParameterError(f"change at t = {c.t:g} s ({c.name} = {c.value}) is not "
+                                     f"before the stop time {self.stop:g} s; it would never apply")
+        columns = (1 + self._plant_out.n + len(REFERENCE) + self._ctrl_out.n + len(DISTURBANCE)
+                   + len(TRUE_LUMPED))
+        need = 2 * 8 * columns * self.n_steps  # the logs, then the result's copy of them
+        have = available_memory()
+        if need > have:
+            raise ParameterError(
+                f"{self.n_steps:.4g} steps (stop {self.stop:g} s / step {self.h:g} s) need a "
+                f"log of about {_bytes(need)}, more than the {_bytes(have)} of memory available; "
+                "shorten the run or lengthen the step")
+
+    def _name_refused(self, err: FmuError) -> FmuError:
+        """An FMU's refusal at initialization, naming first the start values of that FMU that
+        the message is about (``x.q = 7`` when the FMU reports ``x.p = 1 p/q must ...``)."""
+        message = err.log_message or ""
+        mentioned = re.findall(r"([A-Za-z_][\w.]*) = ", message)
+        if not mentioned:
+            return err
+        groups = {n.rsplit(".", 1)[0] + "." for n in mentioned if "." in n}
+        own = [a for a in self.assignments[1:]
+               if a.target == err.fmu and a.variable.name != "controller"
+               and (a.variable.name in mentioned
+                    or any(a.variable.name.startswith(g) for g in groups))]
+        if not own:
+            return err
+        given = list(self.config.start_values)
+        own.sort(key=lambda a: -max((i for i, n in enumerate(given)
+                                     if n in (a.variable.name, a.label)), default=-1))
+        shown = ", ".join(f"{a.variable.name} = {a.value:g}" if isinstance(a.value, float)
+                          else f"{a.variable.name} = {a.value!r}" for a in own[:3])
+        more = f" (and {len(own) - 3} more)" if len(own) > 3 else ""
+        return FmuError(err.fmu, f"{shown}{more} refused: {err.function}", err.status,
+                        err.log_message, err.time)
 
     def _allocate(self) -> None:
         """The time grid, the custom profiles on it and the logs."""
@@ -642,7 +715,9 @@ class CoSimulation:
             (self.sensor_fmu, "fmi2DoStep"),
             (self.scenario_fmu, "fmi2DoStep"),
         )[stage]
-        return what[0].error(what[1], exc, t)
+        err = what[0].error(what[1], exc, t)
+        err.in_loop = True  # the loop's own exchange or step failed (not a value the user set)
+        return err
 
     # ------------------------------------------------------------------ states
     def get_state(self) -> SimState:

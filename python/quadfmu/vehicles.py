@@ -15,7 +15,7 @@ from typing import Any, Mapping
 
 from .errors import ParameterError
 from .fmu import Variable
-from .paths import repo_root
+from .paths import data_path
 
 
 @dataclass(frozen=True)
@@ -45,12 +45,12 @@ def vehicle_path(name: str) -> Path:
     path = Path(name)
     if path.suffix == ".json":
         return path
-    return repo_root() / "vehicles" / f"{name}.json"
+    return data_path("vehicles", f"{name}.json")
 
 
 def available() -> list[str]:
     """Names of the committed presets."""
-    return sorted(p.stem for p in (repo_root() / "vehicles").glob("*.json"))
+    return sorted(p.stem for p in data_path("vehicles").glob("*.json"))
 
 
 def _check_names(path: Path, section: str, values: Mapping[str, Any],

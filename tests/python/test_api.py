@@ -128,7 +128,7 @@ def test_vehicle_and_gains_from_the_api_are_the_clis(fmu_dir: Path) -> None:
     """vehicle= and gains= set what --vehicle and --gains set: the preset's plant and controller
     values, then the gains file's, then start_values on top."""
     r = run("pdeso", "hover", fmu_dir=fmu_dir, stop=0.1, vehicle="hummingbird",
-            gains="pdeso", start_values={"controller.x.omega_c": 2.5})
+            gains="hummingbird/pdeso", start_values={"controller.x.omega_c": 2.5})
     a = r.settings["assignments"]
     assert a["plant.m"] == 0.68 and a["plant.input_mode"] == 2
     assert a["controller.x.omega_c"] == 2.5

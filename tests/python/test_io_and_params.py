@@ -71,7 +71,10 @@ def test_json_turns_nan_into_null() -> None:
 def test_resolve_names_and_types() -> None:
     a = params.resolve_text("x.k1=0.5", TABLES)
     assert (a.target, a.variable.vr, a.value) == ("controller", 1, 0.5)
-    assert params.resolve_text("k1=3", TABLES).target == "plant"
+    # k1 is the plant's drag and, under x., a controller gain: refused, not guessed
+    with pytest.raises(ParameterError, match=r"'k1' is ambiguous.*write plant\.k1 or x\.k1"):
+        params.resolve_text("k1=3", TABLES)
+    assert params.resolve_text("plant.k1=3", TABLES).target == "plant"
     assert params.resolve_text("plant.m=2.5", TABLES).variable.vr == 7
     assert params.resolve_text("controller.m=2.5", TABLES).variable.vr == 2
     assert params.resolve_text("controller=3", TABLES).value == 3
