@@ -25,15 +25,21 @@ from .errors import FmuError, ParameterError, QuadFmuError
 from .fmu import controller_variables
 from .gains import Gains, check_vehicle, gains_for, gains_path, load_gains
 from .metrics import compute_metrics
+from .outputs import check_outputs, new_run_dir, report_replaced, results_dir
 from .names import CONTROLLER_LABELS, CONTROLLERS, LOOP_FMU, PAPER_ISE
 from .params import controller_code, split_assignment
-from .paths import default_fmu_dir, fmu_paths, repo_root
+from .paths import data_path, default_fmu_dir, fmu_paths, repo_root
 from .results import RunResult, dumps, remove_files, write_csv, write_json
 from .scenarios import SCENARIOS, scenario_stop
 from .simulation import ParamChange, RunConfig, simulate, versions
 from .vehicles import Vehicle, load_vehicle
 
 EXIT_ERROR = 2
+#: A run that fails the Monte Carlo's rule (an FMU error mid-run, a non-finite value, or
+#: |e| >= 1 m after 10 s).
+EXIT_FAILED = 1
+#: Logs longer than this many rows are written as .csv.gz.
+CSV_GZIP_ROWS = 10_000
 
 
 def controller_id(text: str) -> int:
@@ -97,14 +103,22 @@ def _common(parser: argparse.ArgumentParser) -> None:
                         help="set an FMU variable before initialization (repeatable); prefix "
                              "controller. or plant. when both FMUs have the name")
     parser.add_argument("--fmu-dir", type=Path, default=None,
-                        help="directory with QuadrotorController.fmu and QuadrotorPlant.fmu "
-                             "(default: target/fmu under the repository root)")
-    parser.add_argument("--out", type=Path, default=None, help="output directory")
+                        help="directory with the FMUs (default: $QUADFMU_FMU_DIR, else the "
+                             "checkout's target/fmu, else the FMUs installed with quadfmu)")
+    parser.add_argument("--out", type=Path, default=None,
+                        help="output directory (default: a new directory under results/)")
+    parser.add_argument("--force", action="store_true",
+                        help="allow --out to be a committed directory (tuning/, robustness/, "
+                             "docs/img/) and replace its files")
     parser.add_argument("--json", action="store_true",
                         help="print the results document (metrics, settings, versions) as JSON "
                              "on stdout and nothing else")
     parser.add_argument("--no-plots", action="store_true", help="skip the PNG figures")
-    parser.add_argument("--no-csv", action="store_true", help="skip the per-step CSV log")
+    parser.add_argument("--csv", action="store_true",
+                        help=f"also write the per-step log as CSV (.csv.gz above {CSV_GZIP_ROWS} "
+                             "rows)")
+    parser.add_argument("--no-csv", action="store_true",
+                        help="no per-step CSV log (the default; kept for old scripts)")
     parser.add_argument("--zero-velocity", action="store_true",
                         help="hold every velocity input of the controller at 0 (sensorless test)")
     parser.add_argument("--fmu-logging", action="store_true",
@@ -170,8 +184,17 @@ def build_parser() -> argparse.ArgumentParser:
     report_p = sub.add_parser("report", help="judge the committed tuned sets on held-out cases "
                               "(tuning/report.json, docs/img/convergence.png, tuned_vs_default.png)")
     report_p.add_argument("--fmu-dir", type=Path, default=None, help="directory with the FMUs")
-    report_p.add_argument("--tuning-dir", type=Path, default=None, help="default tuning/")
-    report_p.add_argument("--img-dir", type=Path, default=None, help="default docs/img/")
+    report_p.add_argument("--tuning-dir", type=Path, default=None,
+                          help="the tuned sets to judge (default tuning/)")
+    report_p.add_argument("--out", type=Path, default=None,
+                          help="where report.json goes (default results/report/)")
+    report_p.add_argument("--img-dir", type=Path, default=None,
+                          help="where the figures go (default: --out)")
+    report_p.add_argument("--force", action="store_true",
+                          help="allow --out/--img-dir to be committed directories")
+    report_p.add_argument("--publish", action="store_true",
+                          help="replace the committed report: tuning/report.json, "
+                               "docs/img/convergence.png and tuned_vs_default.png")
     report_p.add_argument("--jobs", type=_positive_int, default=2, help="parallel runs")
     rob_p = sub.add_parser("robust", help="Monte Carlo of one controller on a vehicle (mass, "
                            "inertia and drag drawn, pose noise; Dask)")
@@ -190,7 +213,14 @@ def build_parser() -> argparse.ArgumentParser:
                        help="fly the preset's own settings (the FMU defaults under the preset), "
                             "not the vehicle's tuned set")
     rob_p.add_argument("--out", type=Path, default=None,
-                       help="results directory (default robustness/<vehicle>/)")
+                       help="results directory (default results/robust/<vehicle>/, "
+                            "<vehicle>/untuned/ with --untuned)")
+    rob_p.add_argument("--force", action="store_true",
+                       help="allow --out to be a committed directory (robustness/...) and "
+                            "replace its files")
+    rob_p.add_argument("--publish", action="store_true",
+                       help="replace the committed results: robustness/<vehicle>/ (untuned/) "
+                            "and the README's figure docs/img/robust_<vehicle>.png")
     rob_p.add_argument("--json", action="store_true", help="print the summary as JSON")
     tune_p = sub.add_parser("tune", help="tuning of one controller through the FMU variables "
                             "(CMA-ES on Dask)")
@@ -306,7 +336,13 @@ def document(result: RunResult) -> dict[str, Any]:
 def _run_files(out: Path, stem: str) -> list[Path]:
     """Every file :func:`_write_run` may write for ``stem`` (to remove after a failure)."""
     kinds = ("trajectory", "errors", "controls", "eso")
-    return [out / f"{stem}.json", out / f"{stem}.csv", *(out / f"{stem}_{k}.png" for k in kinds)]
+    return [out / f"{stem}.json", out / f"{stem}.csv", out / f"{stem}.csv.gz",
+            *(out / f"{stem}_{k}.png" for k in kinds)]
+
+
+def _csv_path(result: RunResult, out: Path, stem: str) -> Path:
+    """``<stem>.csv``, or ``<stem>.csv.gz`` for a log above :data:`CSV_GZIP_ROWS` rows."""
+    return out / (f"{stem}.csv.gz" if len(result) > CSV_GZIP_ROWS else f"{stem}.csv")
 
 
 def _write_run(result: RunResult, doc: dict[str, Any], out: Path, stem: str, plots: bool,
@@ -316,7 +352,7 @@ def _write_run(result: RunResult, doc: dict[str, Any], out: Path, stem: str, plo
     files = [str(out / f"{stem}.json")]
     try:
         if csv:
-            files.append(str(write_csv(result, out / f"{stem}.csv")))
+            files.append(str(write_csv(result, _csv_path(result, out, stem))))
         if plots:
             from .plots import plot_run
 
@@ -330,31 +366,104 @@ def _write_run(result: RunResult, doc: dict[str, Any], out: Path, stem: str, plo
     return files
 
 
+def _run_identity(args: argparse.Namespace, controller: int, gains: Sequence[Gains],
+                  vehicle: Vehicle | None) -> dict[str, Any]:
+    """What a run flies, as the summary echoes it: law, scenario, vehicle, gains files and
+    every value the user changed (``--param``, ``--change``)."""
+    return {
+        "law": controller_key(controller), "label": CONTROLLER_LABELS[controller],
+        "scenario": args.scenario,
+        "vehicle": vehicle.name if vehicle is not None else "paper",
+        "vehicle_file": str(vehicle.path) if vehicle is not None else None,
+        "vehicle_values": len(vehicle.plant) + len(vehicle.controller) if vehicle else 0,
+        "gains": [str(g.path) for g in gains if g.controller in (None, controller)],
+        "gains_values": sum(len(g.parameters) for g in gains
+                            if g.controller in (None, controller)),
+        "param": {name: value for name, value in args.param},
+        "changes": [{"t": c.t, "name": c.name, "value": c.value} for c in args.change],
+    }
+
+
 def cmd_run(args: argparse.Namespace) -> int:
-    """``run``: one closed-loop simulation."""
+    """``run``: one closed-loop simulation, into a new directory under results/run/ (or
+    ``--out``). Exit 1, with a one-line verdict, when the run fails the Monte Carlo's rule."""
+    from .metrics import verdict
+
     gains = _load_gains(args)
-    config = _config(args, args.controller, args.scenario, args.change, gains, _vehicle(args))
+    vehicle = _vehicle(args)
+    config = _config(args, args.controller, args.scenario, args.change, gains, vehicle)
     controller = config.controller
-    result = _with_gains_context(gains, simulate, config)
+    identity = _run_identity(args, controller, gains, vehicle)
+    if args.out is not None:
+        replaced = check_outputs(_run_files(args.out, f"{args.scenario}_{controller_key(controller)}"),
+                                 args.force)
+    try:
+        result = simulate(config)
+    except FmuError as err:
+        if not err.in_loop:  # a value refused at set-up or by a change: a user error
+            return _with_gains_context(gains, _raise, err)
+        # the FMU gave up mid-run: the Monte Carlo counts this as a failed run
+        _print_identity(identity, sys.stderr)
+        print(f"quadfmu: run FAILED: FMU error at t = {err.time:.6g} s: "
+              f"{' '.join(str(err).split())}", file=sys.stderr)
+        return EXIT_FAILED
     doc = document(result)
-    out = args.out if args.out is not None else repo_root() / "results" / "run"
+    doc["run"] = identity
+    failure = verdict(doc["metrics"])
+    doc["verdict"] = {"failed": failure is not None, "reason": failure,
+                      "rule": "an FMU error, a non-finite value, or |e| >= 1 m after 10 s"}
+    if args.out is not None:
+        out = args.out
+    else:
+        gains_label = "+".join(Path(g).stem for g in identity["gains"]) or "defaults"
+        out = new_run_dir(results_dir("run"), identity["law"], args.scenario,
+                          identity["vehicle"], gains_label)
+        replaced = []
     stem = f"{args.scenario}_{controller_key(controller)}"
-    doc["files"] = _write_run(result, doc, out, stem, not args.no_plots, not args.no_csv)
+    doc["files"] = _write_run(result, doc, out, stem, not args.no_plots, args.csv)
     if args.json:
         print(dumps(doc))
     else:
         _print_run_summary(doc)
+        if (note := report_replaced(replaced)) is not None:
+            print(f"  {note}")
+    if failure is not None:
+        print(f"quadfmu: run FAILED the Monte Carlo's rule: {failure}", file=sys.stderr)
+        return EXIT_FAILED
     return 0
+
+
+def _raise(err: BaseException) -> None:
+    raise err
+
+
+def _print_identity(run: dict[str, Any], file=None) -> None:
+    """Law, scenario, vehicle, gains and the values the user changed: one line each."""
+    vehicle = (f"{run['vehicle']} ({run['vehicle_file']}, {run['vehicle_values']} values)"
+               if run["vehicle_file"] else "paper (the FMUs' defaults)")
+    gains = (f"{', '.join(run['gains'])} ({run['gains_values']} values)" if run["gains"]
+             else "none (the FMUs' defaults)")
+    print(f"{run['label']} · scenario {run['scenario']} · vehicle {vehicle} · gains {gains}",
+          file=file)
+    if run["param"]:
+        print("  set: " + ", ".join(f"{k} = {v}" for k, v in run["param"].items()), file=file)
+    for c in run["changes"]:
+        print(f"  change at t = {c['t']:g} s: {c['name']} = {c['value']}", file=file)
 
 
 def _print_run_summary(doc: dict[str, Any]) -> None:
     """Human-readable summary of one run."""
     m, s = doc["metrics"], doc["settings"]
-    print(f"{CONTROLLER_LABELS[s['controller']]} on {s['scenario']}: h = {s['step']} s, "
-          f"stop = {s['stop']} s, {m['samples']} steps")
-    for key in ("ise", "iae", "rms"):
+    _print_identity(doc["run"])
+    print(f"  h = {s['step']} s, stop = {s['stop']} s, {m['samples']} steps")
+    for key in ("ise", "iae"):
         print(f"  {key.upper():4s} x {m[key]['x']:.6g}  y {m[key]['y']:.6g}  z {m[key]['z']:.6g}")
-    print(f"  peak tilt {m['peak_tilt_deg']:.3f} deg, peak thrust {m['peak_thrust']:.4g} N")
+    r, p = m["rms"], m["startup_peak_error"]
+    print(f"  RMS over [{r['window'][0]:g}, {r['window'][1]:g}) s [mm]  x {1e3 * r['x']:.2f}  "
+          f"y {1e3 * r['y']:.2f}  z {1e3 * r['z']:.2f}   |   start-up peak |e| over "
+          f"[0, {p['window'][1]:g}) s [m]  x {p['x']:.3f}  y {p['y']:.3f}  z {p['z']:.3f}")
+    print(f"  peak tilt {m['peak_tilt_deg']:.3f} deg, peak thrust {m['peak_thrust']:.4g} N, "
+          f"max |e| after 10 s {m['max_error_after_10s']:.4g} m")
     for event in doc["events"]:
         print(f"  event {event}")
     print(f"  wrote {', '.join(doc['files'])}")
@@ -376,7 +485,7 @@ def _paper_sets(args: argparse.Namespace, vehicle: Vehicle | None = None) -> dic
     if args.gains:
         return {"gains": _load_gains(args)}
     variables = controller_variables(fmu_paths(_fmu_dir(args))[0])
-    tuning = repo_root() / "tuning"
+    tuning = data_path("tuning")
     if vehicle is not None and vehicle.name != "paper":
         sets: dict[str, list[Gains]] = {"preset": []}
         tuned = [load_gains(p, variables) for key in CONTROLLERS
@@ -395,14 +504,18 @@ def _paper_sets(args: argparse.Namespace, vehicle: Vehicle | None = None) -> dic
 def cmd_paper(args: argparse.Namespace) -> int:
     """``paper``: all four controllers on the paper scenario, ISE beside Table 3, for the paper's
     Table 2 gains and for the tuned sets (or for ``--gains``)."""
-    out = args.out if args.out is not None else repo_root() / "results" / "paper"
-    plots, csv = not args.no_plots, not args.no_csv
+    out = args.out if args.out is not None else results_dir("paper")
+    plots, csv = not args.no_plots, args.csv
     written: list[Path] = [out / "summary.json"]
+    replaced = check_outputs([out / "summary.json"], args.force)
     try:
-        return _paper(args, out, plots, csv, written)
+        status = _paper(args, out, plots, csv, written)
     except BaseException:
         remove_files(written)  # no partial comparison left behind as if complete
         raise
+    if not args.json and (note := report_replaced(replaced)) is not None:
+        print(note)
+    return status
 
 
 def _paper(args: argparse.Namespace, out: Path, plots: bool, csv: bool,
@@ -458,6 +571,7 @@ def _paper_summary(docs: dict[int, dict[str, Any]]) -> dict[str, Any]:
                 "fmu": docs[c]["metrics"]["ise"],
                 "paper": dict(zip("xyz", PAPER_ISE[c])),
                 "rms": docs[c]["metrics"]["rms"],
+                "startup_peak_error": docs[c]["metrics"]["startup_peak_error"],
                 "chatter": docs[c]["metrics"]["chatter"],
                 "peak_tilt_deg": docs[c]["metrics"]["peak_tilt_deg"],
                 "peak_thrust": docs[c]["metrics"]["peak_thrust"],
@@ -474,10 +588,11 @@ def format_ise_table(summary: dict[str, Any]) -> str:
     s = summary["settings"]
     lines = [
         f"ISE [m² s] of x, y, z: paper scenario, h = {s['step']} s, t_k in [0, {s['stop']}) "
-        "(rectangle rule); RMS over [10, stop) s; chatter [N·m/step]",
+        "(rectangle rule); RMS over [10, stop) s; start-up peak: max |e| of the worst axis "
+        "over [0, 10) s; chatter [N·m/step]",
         f"{'controller':<10} {'set':<8} | {'ISE x':>9} {'ISE y':>9} {'ISE z':>9} | "
-        f"{'RMS x':>7} {'RMS y':>7} {'RMS z':>7} [mm] | {'chatter':>8}",
-        "-" * 92,
+        f"{'RMS x':>7} {'RMS y':>7} {'RMS z':>7} [mm] | {'start-up':>8} [m] | {'chatter':>8}",
+        "-" * 107,
     ]
     first = next(iter(summary["sets"].values()))
     for label, row in first["ise"].items():
@@ -488,10 +603,11 @@ def format_ise_table(summary: dict[str, Any]) -> str:
             if r is None:
                 continue
             ise, rms = r["fmu"], r["rms"]
+            peak = max(r["startup_peak_error"][a] for a in "xyz")
             lines.append(
                 f"{'':<10} {set_name:<8} | {ise['x']:>9.4g} {ise['y']:>9.4g} {ise['z']:>9.4g} | "
                 f"{1e3 * rms['x']:>7.2f} {1e3 * rms['y']:>7.2f} {1e3 * rms['z']:>7.2f}      | "
-                f"{r['chatter']:>8.4f}")
+                f"{peak:>8.3f}     | {r['chatter']:>8.4f}")
     return "\n".join(lines)
 
 
@@ -589,7 +705,19 @@ def cmd_robust(args: argparse.Namespace) -> int:
     assert vehicle is not None
     if args.untuned and args.gains:
         raise QuadFmuError("--untuned and --gains exclude each other")
-    gains_file = args.gains or root / "tuning" / vehicle.name / f"{key}.json"
+    gains_file = args.gains or data_path("tuning", vehicle.name, f"{key}.json")
+    sub = (vehicle.name, "untuned") if args.untuned else (vehicle.name,)
+    if args.publish and args.out is not None:
+        raise QuadFmuError("--publish writes robustness/<vehicle>/; leave out --out")
+    if args.publish:
+        out = root.joinpath("robustness", *sub)
+        figure = (root / "docs" / "img" / f"robust_{vehicle.name}.png" if not args.untuned
+                  else out / "boxes.png")
+    else:
+        out = args.out if args.out is not None else results_dir("robust", *sub)
+        figure = out / "boxes.png"
+    replaced = check_outputs([out / f"{key}.json", figure], args.force or args.publish,
+                             "--force or --publish")
     gains = []
     if args.gains or (gains_file.is_file() and not args.untuned):
         gains = [load_gains(gains_file, controller_variables(controller_path))]
@@ -607,7 +735,6 @@ def cmd_robust(args: argparse.Namespace) -> int:
     finally:
         runner.close()
     summary = summarise(runs)
-    out = args.out if args.out is not None else root / "robustness" / vehicle.name
     doc = {"controller": key, "vehicle": vehicle.name, "scenario": args.scenario,
            "seed": args.seed, "gains": [str(_relative(g.path, root)) for g in gains],
            "summary": summary,
@@ -617,8 +744,7 @@ def cmd_robust(args: argparse.Namespace) -> int:
            "workers": runner.description, "versions": versions(), "runs_detail": runs}
     out.mkdir(parents=True, exist_ok=True)
     path = write_json(doc, out / f"{key}.json")
-    plot = plot_boxes(out, root / "docs" / "img" / f"robust_{vehicle.name}.png"
-                      if args.out is None else out / "boxes.png", vehicle.name)
+    plot = plot_boxes(out, figure, vehicle.name)
     if args.json:
         print(dumps(summary))
     else:
@@ -632,6 +758,8 @@ def cmd_robust(args: argparse.Namespace) -> int:
         for f in s["failed_runs"]:
             print(f"  failed run {f['index']} (seed {f['seed']}): {f['reason']}")
         print(f"wrote {path} and {plot}")
+        if (note := report_replaced(replaced)) is not None:
+            print(note)
     return 0
 
 
@@ -639,8 +767,20 @@ def cmd_report(args: argparse.Namespace) -> int:
     """``report``: the tuned sets on the paper scenario, with noise, and held out."""
     from .report import main_report
 
-    doc = main_report(args.fmu_dir, args.tuning_dir, args.img_dir, args.jobs)
+    root = repo_root()
+    if args.publish and (args.out is not None or args.img_dir is not None):
+        raise QuadFmuError("--publish writes tuning/report.json and docs/img/; leave out --out "
+                           "and --img-dir")
+    out = root / "tuning" if args.publish else (args.out or results_dir("report"))
+    img_dir = root / "docs" / "img" if args.publish else (args.img_dir or out)
+    replaced = check_outputs([out / "report.json", img_dir / "convergence.png",
+                              img_dir / "tuned_vs_default.png"], args.force or args.publish,
+                             "--force or --publish")
+    doc = main_report(args.fmu_dir, args.tuning_dir, img_dir, args.jobs, out=out)
     print(doc["markdown"])
+    print(f"wrote {out / 'report.json'} and the figures in {img_dir}")
+    if (note := report_replaced(replaced)) is not None:
+        print(note)
     return 0
 
 

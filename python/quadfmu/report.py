@@ -8,8 +8,9 @@ the tuned set), through the fmpy loop (the reference semantics):
 * held out: ``figure8``, ``gusts``, and the paper scenario on a heavier vehicle (plant mass and
   inertias +30 %, the controller keeping the nominal values).
 
-Writes ``tuning/report.json`` and the figures ``docs/img/convergence.png`` (best feasible J
-against evaluations, all four) and ``docs/img/tuned_vs_default.png``.
+Writes ``results/report/report.json`` and the figures ``convergence.png`` (best feasible J
+against evaluations, all four) and ``tuned_vs_default.png`` beside it; ``--publish``: the
+committed ``tuning/report.json``, ``docs/img/convergence.png`` and ``tuned_vs_default.png``.
 """
 
 from __future__ import annotations
@@ -23,7 +24,7 @@ from typing import Any, Mapping
 from .gains import load_gains
 from .metrics import compute_metrics
 from .names import CONTROLLER_LABELS, CONTROLLERS
-from .paths import default_fmu_dir, fmu_paths, repo_root
+from .paths import data_path, default_fmu_dir, fmu_paths, repo_root
 from .simulation import RunConfig, simulate
 
 #: The tuning protocol's noise: σ 1 mm on x, y, z and 1 mrad on φ, θ, ψ, fixed seed.
@@ -47,6 +48,7 @@ def _summary(metrics: Mapping[str, Any]) -> dict[str, Any]:
         "rms_mm": {a: 1e3 * metrics["rms"][a] for a in "xyz"},
         "chatter": metrics["chatter"], "peak_tilt_deg": metrics["peak_tilt_deg"],
         "max_abs_error": metrics["max_abs_error"], "finite": metrics["finite"],
+        "startup_peak_m": max(metrics["startup_peak_error"][a] for a in "xyz"),
     }
 
 
@@ -95,12 +97,13 @@ def markdown(doc: Mapping[str, Any]) -> str:
     """The README tables: Table 3 three ways, and the held-out cases."""
     from .names import PAPER_ISE
 
-    lines = ["| controller | set | ISE x | ISE y | ISE z | J | RMS x, y, z [mm] | chatter | "
-             "chatter, noise | peak tilt [°] |", "|---|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| controller | set | ISE x | ISE y | ISE z | J | RMS x, y, z [mm] | start-up peak "
+             "\\|e\\| [m] | chatter | chatter, noise | peak tilt [°] |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
     for key, code in CONTROLLERS.items():
         px, py, pz = PAPER_ISE[code]
         lines.append(f"| {CONTROLLER_LABELS[code]} | paper Table 3 | {px} | {py} | {pz} | "
-                     f"{px + py + pz:.4g} | | | | |")
+                     f"{px + py + pz:.4g} | | | | | |")
         for set_name in SETS:
             r = doc["results"].get(key, {}).get(set_name)
             if not r:
@@ -109,16 +112,19 @@ def markdown(doc: Mapping[str, Any]) -> str:
             rms = ", ".join(f"{p['rms_mm'][a]:.2f}" for a in "xyz")
             lines.append(
                 f"| | {set_name} | {p['ise']['x']:.4g} | {p['ise']['y']:.4g} | {p['ise']['z']:.4g}"
-                f" | {p['J']:.4g} | {rms} | {p['chatter']:.4f} | {n['chatter']:.3g} | "
+                f" | {p['J']:.4g} | {rms} | {p['startup_peak_m']:.3f} | {p['chatter']:.4f} | "
+                f"{n['chatter']:.3g} | "
                 f"{p['peak_tilt_deg']:.1f} |")
-    lines += ["", "| controller | set | figure8 J / RMS max [mm] | gusts J / RMS max [mm] | "
-              "heavy J / RMS max [mm] | heavy peak tilt [°] |", "|---|---|---|---|---|---|"]
+    lines += ["", "| controller | set | figure8 J / RMS max [mm] / start-up peak [m] | gusts "
+              "J / RMS max [mm] / start-up peak [m] | heavy J / RMS max [mm] / start-up peak [m] "
+              "| heavy peak tilt [°] |", "|---|---|---|---|---|---|"]
     for key, code in CONTROLLERS.items():
         for set_name in ("default", "tuned"):
             r = doc["results"].get(key, {}).get(set_name)
             if not r:
                 continue
-            cells = [f"{r[c]['J']:.4g} / {max(r[c]['rms_mm'].values()):.2f}"
+            cells = [f"{r[c]['J']:.4g} / {max(r[c]['rms_mm'].values()):.2f} / "
+                     f"{r[c]['startup_peak_m']:.3f}"
                      for c in ("figure8", "gusts", "heavy")]
             lines.append(f"| {CONTROLLER_LABELS[code]} | {set_name} | " + " | ".join(cells)
                          + f" | {r['heavy']['peak_tilt_deg']:.1f} |")
@@ -202,18 +208,25 @@ def _relative(path: Path, root: Path) -> Path:
 
 
 def main_report(fmu_dir: Path | None = None, tuning_dir: Path | None = None,
-                img_dir: Path | None = None, jobs: int = 2) -> dict[str, Any]:
-    """Run everything, write report.json and the figures; return the document."""
+                img_dir: Path | None = None, jobs: int = 2,
+                out: Path | None = None) -> dict[str, Any]:
+    """Run everything, write ``out/report.json`` (default results/report/) and the figures
+    (in ``img_dir``, default ``out``); return the document. The committed report
+    (tuning/report.json, docs/img/) is replaced only by ``python -m quadfmu report --publish``."""
+    from .outputs import results_dir
+
     fmu_dir = Path(fmu_dir or default_fmu_dir())
     fmu_paths(fmu_dir)
     root = repo_root()
-    tuning_dir = Path(tuning_dir or root / "tuning")
-    img_dir = Path(img_dir or root / "docs" / "img")
+    tuning_dir = Path(tuning_dir or data_path("tuning"))
+    out = Path(out or results_dir("report"))
+    img_dir = Path(img_dir or out)
+    out.mkdir(parents=True, exist_ok=True)
     doc = evaluate(fmu_dir, tuning_dir, jobs)
     figures = [plot_convergence(tuning_dir, img_dir / "convergence.png"),
                plot_tuned_vs_default(fmu_dir, tuning_dir, img_dir / "tuned_vs_default.png")]
     doc["figures"] = [str(_relative(f, root)) for f in figures]
     doc["markdown"] = markdown(doc)
-    (tuning_dir / "report.json").write_text(json.dumps(doc, indent=1) + "\n")
+    (out / "report.json").write_text(json.dumps(doc, indent=1) + "\n")
     return doc
 

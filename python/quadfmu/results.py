@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import contextlib
 import csv
+import gzip
 import json
 import math
 import os
@@ -89,7 +90,8 @@ def remove_files(paths: Sequence[Path | str]) -> None:
 
 def write_csv(result: RunResult, path: Path, fmt: str = "%.17g") -> Path:
     """Write the log as CSV with a header line (one row per step), atomically; ``%.17g`` writes
-    every double so that reading it back gives the same bits."""
+    every double so that reading it back gives the same bits. A ``.csv.gz`` path is written
+    gzip-compressed."""
     path = Path(path)
     with atomic_path(path) as tmp:
         np.savetxt(tmp, result.data, delimiter=",", fmt=fmt, header=",".join(result.columns),
@@ -100,7 +102,8 @@ def write_csv(result: RunResult, path: Path, fmt: str = "%.17g") -> Path:
 def read_csv(path: Path) -> tuple[tuple[str, ...], np.ndarray]:
     """Read a header + numeric rows CSV (ours or quadsim's) into (columns, data)."""
     path = Path(path)
-    with path.open(newline="") as f:
+    opener = gzip.open if path.suffix == ".gz" else open
+    with opener(path, "rt", newline="") as f:
         header = next(csv.reader(f))
     columns = tuple(h.strip() for h in header)
     data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)

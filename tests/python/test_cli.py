@@ -29,7 +29,8 @@ def test_refused_value_carries_the_fmu_message(fmu_dir: Path, tmp_path: Path) ->
     line = proc.stderr.strip()
     assert "Traceback" not in line and len(line.splitlines()) == 1
     head, _, logged = line.partition(" returned ")
-    assert head.startswith("quadfmu: error: controller: fmi2")
+    # the variable the user set first, then the FMU's call and its own message
+    assert head.startswith("quadfmu: error: controller: x.k1 = -1 refused: fmi2"), line
     status, _, message = logged.partition(": ")
     assert status in ("Discard", "Error"), line
     assert "x.k1" in message, f"the FMU's own message is missing from {line!r}"
@@ -37,7 +38,8 @@ def test_refused_value_carries_the_fmu_message(fmu_dir: Path, tmp_path: Path) ->
 
 def test_json_output_parses(fmu_dir: Path, tmp_path: Path) -> None:
     proc = _cli("run", "--fmu-dir", str(fmu_dir), "--controller", "pdeso", "--stop", "2",
-                "--param", "plant.m=2.0", "--json", "--no-plots", "--out", str(tmp_path), cwd=tmp_path)
+                "--param", "plant.m=2.0", "--json", "--no-plots", "--csv", "--out", str(tmp_path),
+                cwd=tmp_path)
     assert proc.returncode == 0, proc.stderr
     doc = json.loads(proc.stdout)
     assert doc["settings"]["controller"] == 3 and doc["settings"]["stop"] == 2.0

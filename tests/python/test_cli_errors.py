@@ -129,13 +129,13 @@ def test_no_partial_result_files(fmu_dir: Path, tmp_path: Path) -> None:
     by directories, so writing the first figure fails after the CSV was written."""
     out = tmp_path / "out"
     (out / "paper_cgnftsmc_trajectory.png").mkdir(parents=True)
-    proc = _cli("run", "--fmu-dir", str(fmu_dir), "--stop", "0.2", "--out", str(out),
+    proc = _cli("run", "--fmu-dir", str(fmu_dir), "--stop", "0.2", "--out", str(out), "--csv",
                 cwd=tmp_path)
     _fails_cleanly(proc)
     assert _files(out) == [], _files(out)
     # The same run with nothing in the way writes everything, the JSON last.
     shutil.rmtree(out)
-    proc = _cli("run", "--fmu-dir", str(fmu_dir), "--stop", "0.2", "--out", str(out),
+    proc = _cli("run", "--fmu-dir", str(fmu_dir), "--stop", "0.2", "--out", str(out), "--csv",
                 cwd=tmp_path)
     assert proc.returncode == 0, proc.stderr
     names = {p.name for p in _files(out)}

@@ -52,7 +52,8 @@ def test_pose_noise_reaches_the_controller_only_and_is_reproducible(fmu_dir: Pat
 
 def _fake_report() -> dict:
     case = {"ise": {"x": 0.1, "y": 0.2, "z": 0.3}, "J": 0.6, "rms_mm": {"x": 1, "y": 2, "z": 3},
-            "chatter": 0.01, "peak_tilt_deg": 30.0, "max_abs_error": {}, "finite": True}
+            "chatter": 0.01, "peak_tilt_deg": 30.0, "max_abs_error": {}, "finite": True,
+            "startup_peak_m": 1.25}
     cases = {c: dict(case) for c in ("paper", "paper+noise", "figure8", "gusts", "heavy")}
     return {"results": {k: {s: cases for s in SETS} for k in CONTROLLERS}}
 
@@ -63,6 +64,9 @@ def test_report_tables_list_every_controller_and_set():
     for s in SETS:
         assert text.count(f"| {s} |") >= 4
     assert "| CGNFTSMC | paper Table 3 | 0.4713 | 0.3208 | 1.287 |" in text
+    # the start-up's peak error beside the late RMS, in both tables
+    assert "start-up peak" in text.splitlines()[0] and "| 1.00, 2.00, 3.00 | 1.250 |" in text
+    assert "/ 3.00 / 1.250 |" in text
 
 
 def test_convergence_plot_draws_best_so_far_per_controller(tmp_path: Path):
