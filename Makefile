@@ -17,12 +17,19 @@ FUZZ_BIN := target/release/fuzz-fmi
 FUZZ_SECONDS ?= 1200
 FUZZ_SEED    ?= 1
 
-.PHONY: paper test setup system toolchain venv fmu embedded lint rust-test python-test xml clean \
+.PHONY: dist paper test setup system toolchain venv fmu embedded lint rust-test python-test xml clean \
         fuzz-build fuzz-smoke fuzz memcheck wine-check wine-test bench bench-fmu
 
 paper: venv
 	./build-fmu --platforms auto
 	$(PY) -m quadfmu paper
+
+# The installable set: dist/quadfmu-<version>-py3-none-any.whl carrying the FMUs, the gains sets
+# and the vehicle presets (pip install it anywhere: quadfmu run, quadfmu.run), and beside it the
+# FMUs, the SSP and the .ssv sets, with SHA256SUMS (scripts/build_dist.py).
+dist: venv
+	./build-fmu --platforms auto
+	$(PY) scripts/build_dist.py --out dist
 
 test: setup lint rust-test embedded fmu memcheck wine-test fuzz-smoke python-test
 
@@ -174,4 +181,4 @@ xml:
 
 clean:
 	cargo clean
-	rm -rf $(VENV) results
+	rm -rf $(VENV) results dist

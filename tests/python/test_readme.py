@@ -17,7 +17,7 @@ def test_readme_fmpy_loop_runs_and_tracks(monkeypatch, tmp_path, capsys):
     code = next(b for b in blocks if "FMU2Slave" in b)
     script = tmp_path / "readme_loop.py"
     script.write_text(code)
-    monkeypatch.chdir(ROOT)
+    monkeypatch.chdir(tmp_path)  # from any directory, not only the repository root
     runpy.run_path(str(script), run_name="__main__")
     printed = capsys.readouterr().out.strip().splitlines()[-1]
     x, y, z = (float(v) for v in printed.strip("[]").split(","))
