@@ -1,5 +1,6 @@
-"""Command line: ``python -m quadfmu run|paper|crosscheck|tune|robust|report`` (one run, Table 3,
-fmpy vs quadsim, tuning on Dask, the Monte Carlo, the tuning report).
+"""Command line: python -m quadfmu run|paper|crosscheck|tune|robust|report (one run, Table 3,
+fmpy vs quadsim, tuning on Dask, the Monte Carlo, the tuning report). Results go under results/
+(or --out); committed results are replaced only with --force or --publish.
 
 Errors the user can cause (unknown variable, refused value, a missing, corrupt or wrong-model
 FMU, a bad option, an unwritable output directory) end with a one-line message on stderr and exit
@@ -160,7 +161,7 @@ class _Version(argparse.Action):
 
 def build_parser() -> argparse.ArgumentParser:
     """The argparse parser of ``python -m quadfmu``."""
-    parser = _Parser(prog="quadfmu", description=__doc__.splitlines()[0])
+    parser = _Parser(prog="quadfmu", description=" ".join(__doc__.split("\n\n")[0].split()))
     parser.add_argument("--version", action=_Version,
                         help="print the version and git revision of quadfmu and of the FMUs")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
@@ -182,7 +183,8 @@ def build_parser() -> argparse.ArgumentParser:
     paper_p.add_argument("--jobs", type=int, default=1, help="parallel runs (processes)")
     _common(paper_p)
     report_p = sub.add_parser("report", help="judge the committed tuned sets on held-out cases "
-                              "(tuning/report.json, docs/img/convergence.png, tuned_vs_default.png)")
+                              "(results/report/: report.json, convergence.png, "
+                              "tuned_vs_default.png)")
     report_p.add_argument("--fmu-dir", type=Path, default=None, help="directory with the FMUs")
     report_p.add_argument("--tuning-dir", type=Path, default=None,
                           help="the tuned sets to judge (default tuning/)")
@@ -692,7 +694,8 @@ def cmd_tune(args: argparse.Namespace) -> int:
 
 
 def cmd_robust(args: argparse.Namespace) -> int:
-    """``robust``: the Monte Carlo; writes robustness/<vehicle>/<controller>.json and box plots."""
+    """``robust``: the Monte Carlo; writes results/robust/<vehicle>/<controller>.json and box
+    plots (``--publish``: robustness/<vehicle>/ and docs/img/robust_<vehicle>.png)."""
     from .report import _relative
     from .robust import DRAG, PairSpec, monte_carlo, plot_boxes, summarise
     from .sweep import make_runner

@@ -208,3 +208,22 @@ def test_paper_writes_little(fmu_dir: Path, tmp_path: Path) -> None:
     total = sum(p.stat().st_size for p in files)
     assert total < 20e6, total  # a fresh clone's make paper: the same files, under 50 MB
     assert max(p.stat().st_size for p in files if p.suffix == ".json") < 1e6
+    # the files python/README.md names (it named results/paper/<controller>.csv and
+    # comparison.png, which no longer existed)
+    readme = (ROOT / "python" / "README.md").read_text()
+    for documented, path in (("results/paper/<set>/{cgnftsmc,nftsmc,pdeso,pid}.json",
+                              out / "tuned" / "pid.json"),
+                             ("`<controller>_trajectory.png`", out / "table2" / "cgnftsmc_trajectory.png"),
+                             ("`_eso.png`", out / "tuned" / "nftsmc_eso.png"),
+                             ("results/paper/comparison_<set>.png", out / "comparison_table2.png"),
+                             ("results/paper/summary.json", out / "summary.json")):
+        assert documented in readme, documented
+        assert path.is_file(), path
+
+
+def test_help_is_whole_sentences() -> None:
+    proc = _cli("--help")
+    assert proc.returncode == 0
+    description = " ".join(proc.stdout.split("\n\n")[1].split())
+    assert description.startswith("Command line:") and description.endswith("."), description
+    assert "(one run, Table 3, fmpy vs quadsim" in description
