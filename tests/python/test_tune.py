@@ -244,7 +244,8 @@ def test_committed_gains_load_and_run_the_paper_scenario(path, fmu_dir, loop_fmu
     doc = json.loads(path.read_text())
     controllers = [gains.controller] if gains.controller else [1, 2, 3, 4]
     base = {}
-    if doc.get("vehicle"):
+    assert doc["vehicle"]["name"] == gains.vehicle and "protocol" in doc  # issue 20
+    if gains.vehicle != "paper":  # the paper vehicle's sets fly the FMU defaults
         vehicle = load_vehicle(doc["vehicle"]["name"])
         assert path.parent.name == vehicle.name
         # The preset the set was tuned with is the one committed.
