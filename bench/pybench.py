@@ -82,9 +82,9 @@ FLOOR = {
     "p_in": tuple(f"u{i}" for i in range(14)),
 }
 # The three-FMU loop (the package's route for a named scenario) adds the scenario's channels.
-OURS3 = {**OURS, "s_out": SCENARIO_OUTPUTS, "s_in": SCENARIO_INPUTS}  # 10, 10
-FLOOR3 = {**FLOOR, "s_out": tuple(f"y{i}" for i in range(10)),
-          "s_in": tuple(f"u{i}" for i in range(10))}
+OURS3 = {**OURS, "s_out": SCENARIO_OUTPUTS, "s_in": SCENARIO_INPUTS}  # 10, 14
+FLOOR3 = {**FLOOR, "s_out": tuple(f"y{i}" for i in range(len(SCENARIO_OUTPUTS))),
+          "s_in": tuple(f"u{i}" for i in range(len(SCENARIO_INPUTS)))}
 
 
 # --------------------------------------------------------------------------- FMUs
@@ -188,7 +188,7 @@ def fmpy_loop3(scen: FMU2Slave, ctrl: FMU2Slave, plant: FMU2Slave, ch: dict[str,
         p_in_vals[8:] = fmu_dist
         p_set(pc, p_in.vrs, p_in.n, p_in.buffer)
         s_in_vals[:n_pose] = p_vals[:n_pose]
-        s_in_vals[n_pose:] = c_vals[:4]
+        s_in_vals[n_pose:] = c_vals[:8]  # command and rotor speeds (rotor jitter)
         s_set(sc, s_in.vrs, s_in.n, s_in.buffer)
         plant_log[k] = p_vals
         ctrl_log[k] = c_vals
