@@ -188,7 +188,7 @@ def fmpy_loop3(scen: FMU2Slave, ctrl: FMU2Slave, plant: FMU2Slave, ch: dict[str,
         p_in_vals[8:] = fmu_dist
         p_set(pc, p_in.vrs, p_in.n, p_in.buffer)
         s_in_vals[:n_pose] = p_vals[:n_pose]
-        s_in_vals[n_pose:] = c_vals[:8]  # command and rotor speeds (rotor jitter)
+        s_in_vals[n_pose:] = c_vals[:s_in.n - n_pose]  # command (and rotor speeds)
         s_set(sc, s_in.vrs, s_in.n, s_in.buffer)
         plant_log[k] = p_vals
         ctrl_log[k] = c_vals
@@ -607,13 +607,18 @@ def main(argv: Sequence[str] | None = None) -> int:
                 "pass_p": Fmu(BENCH_FMU_DIR / "Passthrough.fmu"),
                 "pass_s": Fmu(BENCH_FMU_DIR / "Passthrough.fmu"),
                 "peer_c": Fmu(peer_ctrl), "peer_p": Fmu(peer_plant)}
+        # The scenario's inputs that these FMUs have (a baseline build's scenario FMU may lack
+        # the rotor speeds), and a floor with as many.
+        s_in = tuple(n for n in SCENARIO_INPUTS if n in fmus["scen"].vr)
+        ours3 = {**OURS3, "s_in": s_in}
+        floor3 = {**FLOOR3, "s_in": tuple(f"u{i}" for i in range(len(s_in)))}
         pairs = {"ours": Pair("ours", fmus["ctrl"], fmus["plant"], OURS),
                  "floor": Pair("floor", fmus["pass_c"], fmus["pass_p"], FLOOR),
                  "peer": Pair("peer", fmus["peer_c"], fmus["peer_p"], OURS),
                  "ours, 3 FMUs": Triple("ours, 3 FMUs", fmus["scen"], fmus["ctrl"], fmus["plant"],
-                                        OURS3),
+                                        ours3),
                  "floor, 3 FMUs": Triple("floor, 3 FMUs", fmus["pass_s"], fmus["pass_c"],
-                                         fmus["pass_p"], FLOOR3)}
+                                         fmus["pass_p"], floor3)}
     try:
         if "loop" in sections:
             result["loop"] = section_loop(pairs, 200 if quick else 40_000, repeat, quick)
