@@ -168,14 +168,18 @@ impl Model for Plant {
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), ModelError> {
-        let finite = self.core.step_if_finite(h).map_err(|e| ModelError {
-            variable: Some("max_substeps"),
-            message: e.to_string(),
-        })?;
+        let before = self.core.state;
+        if let Err(e) = self.core.step(h) {
+            return Err(ModelError {
+                variable: Some("max_substeps"),
+                message: e.to_string(),
+            });
+        }
         self.started = true;
-        if finite {
+        if self.core.state.iter().all(|v| v.is_finite()) {
             Ok(())
         } else {
+            self.core.state = before;
             Err(ModelError {
                 variable: None,
                 message: format!("the state became non-finite in the step from t = {t}"),

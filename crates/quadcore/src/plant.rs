@@ -343,24 +343,6 @@ impl Plant {
     /// a motor lag the rotor speeds follow the lag's exact solution and the RK4 stages of the
     /// rigid body use them at the stage times.
     pub fn step(&mut self, h: f64) -> Result<(), SubstepLimit> {
-        self.state = self.advanced(h)?;
-        Ok(())
-    }
-
-    /// [`Plant::step`], committed only if every component of the new state is finite: returns
-    /// whether it was (else the state is left as it was). What the FMU does, without a copy of
-    /// the old state to put back.
-    pub fn step_if_finite(&mut self, h: f64) -> Result<bool, SubstepLimit> {
-        let s = self.advanced(h)?;
-        let finite = s.iter().all(|v| v.is_finite());
-        if finite {
-            self.state = s;
-        }
-        Ok(finite)
-    }
-
-    /// The state [`Plant::step`] moves to, without moving there.
-    fn advanced(&self, h: f64) -> Result<State, SubstepLimit> {
         let n = self.substeps(h)?;
         let dt = h / f64::from(n);
         let p = &self.params;
@@ -403,7 +385,8 @@ impl Plant {
                 }
             }
         }
-        Ok(s)
+        self.state = s;
+        Ok(())
     }
 }
 
