@@ -63,6 +63,7 @@ from quadfmu.names import (  # noqa: E402
 from quadfmu.scenarios import sample_scenario  # noqa: E402
 
 FMU_DIR = ROOT / "target" / "fmu"
+DEFAULT_FMU_DIR = FMU_DIR.resolve()
 BENCH_FMU_DIR = ROOT / "target" / "bench" / "fmu"
 PEER_DIR = ROOT / "bench" / "peer"
 H = 1e-3
@@ -341,8 +342,9 @@ def section_loop(pairs: dict[str, Pair | Triple], n: int, repeat: int,
     quadsim = default_quadsim()
     variants: dict[str, Callable[[], Any]] = {
         f"fmpy loop: {label}": (lambda p=pair: p.run(n)) for label, pair in pairs.items()}
-    variants["quadfmu.simulate (package)"] = timed(
-        lambda: simulate(RunConfig(fmu_dir=FMU_DIR, controller=1, stop=stop)).data.shape)
+    if FMU_DIR == DEFAULT_FMU_DIR:  # the package's route needs the package's own FMUs
+        variants["quadfmu.simulate (package)"] = timed(
+            lambda: simulate(RunConfig(fmu_dir=FMU_DIR, controller=1, stop=stop)).data.shape)
     variants["container (fmpy, one doStep)"] = timed(
         lambda: container.evaluate({"controller": 1}, "paper", stop)["ise.x"])
     if quadsim.is_file():

@@ -139,7 +139,7 @@ def summarise(nat: dict[str, Any], py: dict[str, Any] | None) -> dict[str, Any]:
                  if p["workers"] == 2 and p["variant"] != "case per task"]
         if batch:
             t["tuner_throughput"] = {"value": batch[0]["median"], "target": TARGETS["tuner"],
-                                     "at_least": True,
+                                     "at_least": True, "unit": " /s",
                                      "what": "tuner: paper-length cases/s through QuadrotorLoop.fmu "
                                              f"on 2 Dask workers, {batch[0]['variant']}"}
         s["machine"] = {"before": py.get("machine_before"), "after": py.get("machine_after")}
