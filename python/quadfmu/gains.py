@@ -42,20 +42,72 @@ class Gains:
 def gains_path(text: str) -> Path:
     """A path, or the name of a committed set (``cgnftsmc`` → ``tuning/cgnftsmc.json``)."""
     path = Path(text)
-    if path.suffix == ".json" or path.exists():
+    if path.suffix in (".json", ".ssv") or path.exists():
         return path
     return data_path("tuning", f"{text}.json")
 
 
+def _ssv_document(path: Path) -> dict[str, Any]:
+    """An SSP 1.0 parameter-values file (``.ssv``, as ``quadfmu tune`` writes beside each set) as
+    the JSON gains document it stands for: its parameters; the controller from its
+    ``controller`` parameter; vehicle and protocol from the JSON set of the same name beside it
+    when there is one (the ``.ssv`` format has no place for them), else the paper's vehicle."""
+    import xml.etree.ElementTree as ET
+
+    ns = "{http://ssp-standard.org/SSP1/SystemStructureParameterValues}"
+    try:
+        root = ET.fromstring(path.read_text())
+    except OSError as err:
+        raise ParameterError(f"{path}: cannot read gains file: {err.strerror}") from None
+    except ET.ParseError as err:
+        raise ParameterError(f"{path}: not an SSP parameter-values file: {err}") from None
+    if root.tag != f"{ns}ParameterSet":
+        raise ParameterError(f"{path}: not an SSP parameter-values file (root {root.tag!r})")
+    params: dict[str, Any] = {}
+    for p in root.iter(f"{ns}Parameter"):
+        name = p.get("name")
+        value = next(iter(p), None)
+        if not name or value is None or value.get("value") is None:
+            raise ParameterError(f"{path}: a Parameter without a name or a value")
+        kind, text = value.tag.removeprefix(ns), value.get("value")
+        try:
+            params[name] = {"Real": float, "Integer": int,
+                            "Boolean": lambda t: t == "true"}[kind](text)
+        except (KeyError, ValueError):
+            raise ParameterError(f"{path}: {name}: {kind} value {text!r} not understood") from None
+    code = params.get("controller")
+    names = {v: k for k, v in CONTROLLERS.items()}
+    doc: dict[str, Any] = {"parameters": params, "controller": names.get(code)}
+    sibling = path.with_suffix(".json")
+    if sibling.is_file():
+        try:
+            meta = json.loads(sibling.read_text())
+        except (OSError, json.JSONDecodeError):
+            meta = {}
+        for key in ("vehicle", "protocol"):
+            if key in meta:
+                doc[key] = meta[key]
+    return doc
+
+
 def load_gains(path: Path, variables: Mapping[str, Variable] | None = None) -> Gains:
-    """Read and check a gains file (names against the controller FMU's ``variables`` if given)."""
+    """Read and check a gains file, JSON or ``.ssv`` (names against the controller FMU's
+    ``variables`` if given)."""
     path = Path(path)
+    if path.suffix == ".ssv":
+        doc = _ssv_document(path)
+        return _checked(path, doc, variables)
     try:
         doc = json.loads(path.read_text())
     except OSError as err:
         raise ParameterError(f"{path}: cannot read gains file: {err.strerror}") from None
     except json.JSONDecodeError as err:
         raise ParameterError(f"{path}: not a JSON gains file: {err}") from None
+    return _checked(path, doc, variables)
+
+
+def _checked(path: Path, doc: Any, variables: Mapping[str, Variable] | None) -> Gains:
+    """The gains of document ``doc`` read from ``path``, checked."""
     params = doc.get("parameters") if isinstance(doc, dict) else None
     if not isinstance(params, dict):
         raise ParameterError(f"{path}: a gains file needs a \"parameters\" object")

@@ -227,3 +227,37 @@ def test_help_is_whole_sentences() -> None:
     description = " ".join(proc.stdout.split("\n\n")[1].split())
     assert description.startswith("Command line:") and description.endswith("."), description
     assert "(one run, Table 3, fmpy vs quadsim" in description
+
+
+# ---------------------------------------------------------------- .ssv sets
+
+SSV_SETS = sorted((ROOT / "tuning").rglob("*.ssv"))
+
+
+@pytest.mark.parametrize("path", SSV_SETS, ids=[str(p.relative_to(ROOT / "tuning")) for p in SSV_SETS])
+def test_an_ssv_set_is_its_json_set(path: Path) -> None:
+    """Each committed .ssv loads as the JSON set beside it: the same parameters, law, vehicle
+    and protocol (the .ssv was refused as 'not a JSON gains file')."""
+    from quadfmu.gains import load_gains
+
+    ssv, json_set = load_gains(path), load_gains(path.with_suffix(".json"))
+    assert dict(ssv.parameters) == dict(json_set.parameters)
+    assert (ssv.controller, ssv.vehicle, ssv.protocol) == (
+        json_set.controller, json_set.vehicle, json_set.protocol)
+
+
+def test_gains_takes_an_ssv_set_and_refuses_a_broken_one(fmu_dir: Path, tmp_path: Path) -> None:
+    proc = _cli("run", "--fmu-dir", str(fmu_dir), "--vehicle", "hummingbird", "--gains",
+                "tuning/hummingbird/pid.ssv", "--stop", "0.2", "--out", str(tmp_path / "o"))
+    assert proc.returncode == 0, proc.stderr
+    # The Hummingbird's set keeps its vehicle through the .ssv: refused on the paper vehicle.
+    proc = _cli("run", "--fmu-dir", str(fmu_dir), "--gains", "tuning/hummingbird/pid.ssv",
+                "--stop", "0.2", "--out", str(tmp_path / "p"))
+    _one_line_error(proc, "vehicle 'hummingbird'")
+    broken = tmp_path / "broken.ssv"
+    broken.write_text("<ssv:ParameterSet xmlns:ssv='http://ssp-standard.org/SSP1/"
+                      "SystemStructureParameterValues'><ssv:Parameters><ssv:Parameter name='x.k1'>"
+                      "<ssv:Real value='fast'/></ssv:Parameter></ssv:Parameters></ssv:ParameterSet>")
+    proc = _cli("run", "--fmu-dir", str(fmu_dir), "--gains", str(broken), "--stop", "0.2",
+                "--out", str(tmp_path / "q"))
+    _one_line_error(proc, "x.k1", "'fast'")
