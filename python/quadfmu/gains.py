@@ -47,6 +47,14 @@ def gains_path(text: str) -> Path:
     return data_path("tuning", f"{text}.json")
 
 
+def _read(path: Path) -> str:
+    """A gains file's text (ParameterError naming it when it cannot be read)."""
+    try:
+        return path.read_text()
+    except OSError as err:
+        raise ParameterError(f"{path}: cannot read gains file: {err.strerror}") from None
+
+
 def _ssv_document(path: Path) -> dict[str, Any]:
     """An SSP 1.0 parameter-values file (``.ssv``, as ``quadfmu tune`` writes beside each set) as
     the JSON gains document it stands for: its parameters; the controller from its
@@ -55,10 +63,9 @@ def _ssv_document(path: Path) -> dict[str, Any]:
     import xml.etree.ElementTree as ET
 
     ns = "{http://ssp-standard.org/SSP1/SystemStructureParameterValues}"
+    text = _read(path)
     try:
-        root = ET.fromstring(path.read_text())
-    except OSError as err:
-        raise ParameterError(f"{path}: cannot read gains file: {err.strerror}") from None
+        root = ET.fromstring(text)
     except ET.ParseError as err:
         raise ParameterError(f"{path}: not an SSP parameter-values file: {err}") from None
     if root.tag != f"{ns}ParameterSet":
@@ -95,12 +102,10 @@ def load_gains(path: Path, variables: Mapping[str, Variable] | None = None) -> G
     ``variables`` if given)."""
     path = Path(path)
     if path.suffix == ".ssv":
-        doc = _ssv_document(path)
-        return _checked(path, doc, variables)
+        return _checked(path, _ssv_document(path), variables)
+    text = _read(path)
     try:
-        doc = json.loads(path.read_text())
-    except OSError as err:
-        raise ParameterError(f"{path}: cannot read gains file: {err.strerror}") from None
+        doc = json.loads(text)
     except json.JSONDecodeError as err:
         raise ParameterError(f"{path}: not a JSON gains file: {err}") from None
     return _checked(path, doc, variables)

@@ -37,6 +37,23 @@ def fmu_dir() -> Path:
 
 
 @pytest.fixture(scope="session")
+def loop_fmu(fmu_dir: Path) -> Path:
+    """The closed loop as one FMU (``QuadrotorLoop.fmu``, built by ./build-fmu)."""
+    path = fmu_dir / "QuadrotorLoop.fmu"
+    if not path.is_file():
+        pytest.fail(f"{path} absent: ./build-fmu builds it")
+    return path
+
+
+@pytest.fixture(scope="session")
+def starts(fmu_dir: Path) -> dict:
+    """The controller FMU's start values, by variable name."""
+    from quadfmu.fmu import controller_variables
+
+    return {n: v.start for n, v in controller_variables(fmu_dir / "QuadrotorController.fmu").items()}
+
+
+@pytest.fixture(scope="session")
 def quadsim_binary() -> Path:
     """The pure-Rust closed loop binary (skips when absent)."""
     path = Path(os.environ.get("QUADFMU_QUADSIM", default_quadsim()))

@@ -27,14 +27,6 @@ def _scaled(starts: dict, factor: float) -> tuple[tuple[str, float], ...]:
 
 
 @pytest.fixture(scope="module")
-def loop_fmu(fmu_dir: Path) -> Path:
-    path = fmu_dir / "QuadrotorLoop.fmu"
-    if not path.is_file():
-        pytest.fail(f"{path} absent: ./build-fmu builds it")
-    return path
-
-
-@pytest.fixture(scope="module")
 def cases(loop_fmu) -> list[Case]:
     """Protocol 2's shape: two scenarios x three vehicles (nominal, 0.75x, 1.3x)."""
     with LoopEvaluator(loop_fmu) as ev:

@@ -31,19 +31,6 @@ TUNING = repo_root() / "tuning"
 
 
 @pytest.fixture(scope="module")
-def loop_fmu(fmu_dir: Path) -> Path:
-    path = fmu_dir / "QuadrotorLoop.fmu"
-    if not path.is_file():
-        pytest.fail(f"{path} absent: ./build-fmu builds it")
-    return path
-
-
-@pytest.fixture(scope="module")
-def starts(fmu_dir: Path) -> dict:
-    return {n: v.start for n, v in controller_variables(fmu_dir / "QuadrotorController.fmu").items()}
-
-
-@pytest.fixture(scope="module")
 def spec(loop_fmu: Path) -> EvaluatorSpec:
     return EvaluatorSpec.from_path(loop_fmu, scenario=1, stop=STOP)
 

@@ -28,19 +28,6 @@ BUDGET = 2 * POP
 
 
 @pytest.fixture(scope="module")
-def loop_fmu(fmu_dir: Path) -> Path:
-    path = fmu_dir / "QuadrotorLoop.fmu"
-    if not path.is_file():
-        pytest.fail(f"{path} absent: ./build-fmu builds it")
-    return path
-
-
-@pytest.fixture(scope="module")
-def starts(fmu_dir: Path) -> dict:
-    return {n: v.start for n, v in controller_variables(fmu_dir / "QuadrotorController.fmu").items()}
-
-
-@pytest.fixture(scope="module")
 def cases(fmu_dir: Path):
     plant = {n: v.start for n, v in controller_variables(fmu_dir / "QuadrotorPlant.fmu").items()}
     return tune2.training_cases(STOP, {k: float(plant[k]) for k in tune2.SCALED})
