@@ -103,7 +103,7 @@ const CONTROLLER_LAWS: &str = concat!(
     "PD+ESO (law 3)\n",
     "  u = (v4 + kp·e + kd·ė − D̂)/b0,  kp = ωc²,  kd = 2ωc\n",
     "PID-PID (law 4; derivative on the measured rate, conditional integration and a clamp)\n",
-    "  u = v4 + kp·e + ki·∫e + kd·(v2 − measured rate)\n",
+    "  u = (v4 + kp·e + ki·∫e + kd·(v2 − measured rate))/b0\n",
     "Inversion (X, Y, Z virtual forces u = (ux, uy, uz), gravity fed forward: uz += m·g)\n",
     "  f = ‖u‖;  θd = atan2(ux·cψd + uy·sψd, uz);  φd = asin((ux·sψd − uy·cψd)/f)",
     "</pre>",

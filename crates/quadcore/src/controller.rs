@@ -137,8 +137,8 @@ pub struct ControllerParams {
     /// Feed `m·g` forward in `uz` (the z ESO is then fed `uz − m·g`, so `D̂z` starts near its
     /// steady state). Default on.
     pub gravity_ff: bool,
-    /// Invert the virtual force at the measured yaw ψ instead of the smoothed reference ψd
-    /// (design §3, the default). With ψd, a yaw error turns the thrust direction away from the
+    /// Invert the virtual force at the measured yaw ψ (true) instead of the smoothed reference
+    /// ψd (false, the default: design §3). With ψd, a yaw error turns the thrust direction away from the
     /// one the position laws asked for — by the whole error when the allocation has cut yaw
     /// (last priority) during a saturated manoeuvre; with the measured ψ the inversion is exact
     /// for the heading the vehicle has.
