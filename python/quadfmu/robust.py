@@ -111,6 +111,7 @@ def run_sample(spec: PairSpec, fmu_dir: Path, sample: Mapping[str, Any],
         "ise": m["ise"], "J": float(sum(m["ise"].values())),
         "rms": m["rms"], "peak_tilt_deg": m["peak_tilt_deg"], "chatter": m["chatter"],
         "max_error_after_10s": late_max, "finite": m["finite"], "rotor_range": rotor_range,
+        "startup_peak_m": float(max(m["startup_peak_error"][a] for a in "xyz")),
     }
 
 
@@ -147,6 +148,7 @@ def summarise(runs: Sequence[dict[str, Any]]) -> dict[str, Any]:
         "ise": {a: metric(lambda m, a=a: m["ise"][a]) for a in "xyz"},
         "rms_mm": {a: metric(lambda m, a=a: 1e3 * m["rms"][a]) for a in "xyz"},
         "peak_tilt_deg": metric(lambda m: m["peak_tilt_deg"]),
+        "startup_peak_m": metric(lambda m: m["startup_peak_m"]),
         "chatter": metric(lambda m: m["chatter"]),
         "rotor_min": metric(lambda m: m["rotor_range"][0] if m["rotor_range"] else float("nan")),
         "rotor_max": metric(lambda m: m["rotor_range"][1] if m["rotor_range"] else float("nan")),

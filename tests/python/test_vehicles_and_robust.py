@@ -144,12 +144,6 @@ ROOT = Path(__file__).resolve().parents[2]
 ROBUSTNESS = sorted((ROOT / "robustness").glob("**/*.json"))
 
 
-# The committed runs were drawn with the former Python-side pose noise (numpy's PCG64); the noise
-# is now QuadrotorSensor.fmu's own stream (same distribution, other draws: J moves by 0.2-0.8 %),
-# so they no longer reproduce to 1e-9 until the Monte Carlo is re-run (issue 19, deliverable 5,
-# with the protocol-2 sets). strict: once re-run, this marker must go.
-@pytest.mark.xfail(strict=True, reason="robustness/*.json predate the sensor FMU's noise stream; "
-                   "re-run the Monte Carlo (issue 19 deliverable 5)")
 @pytest.mark.parametrize("path", ROBUSTNESS, ids=[f"{p.parent.name}/{p.stem}" for p in ROBUSTNESS])
 def test_committed_monte_carlo_results_reproduce(path, fmu_dir, tables):
     """A committed Monte Carlo file is what today's FMUs give: its first run and its first
