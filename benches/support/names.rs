@@ -2,21 +2,8 @@
 //! the benchmarks (`benches/support`), the allocation test and the C-API tests (`tests/common`).
 #![allow(dead_code)]
 
-/// Plant outputs the controller measures, in the plant's order.
-pub const POSE_AND_RATES: [&str; 12] = [
-    "x",
-    "y",
-    "z",
-    "phi",
-    "theta",
-    "psi",
-    "vx",
-    "vy",
-    "vz",
-    "phi_dot",
-    "theta_dot",
-    "psi_dot",
-];
+/// Plant outputs the controller measures, in the plant's order (the sensor's axes).
+pub const POSE_AND_RATES: [&str; 12] = quadcore::sensor::AXES;
 /// Controller inputs: reference, then pose and rates.
 pub const CONTROLLER_INPUTS: [&str; 16] = [
     "x_ref",

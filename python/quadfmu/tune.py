@@ -352,18 +352,8 @@ def tune(
             batch = min(lam, budget - number)
             trials = [study.ask(dists) for _ in range(batch)]
             points = [dict(t.params) for t in trials]
-            todo: list[int] = []
-            records: list[dict[str, Any] | None] = [None] * batch
-            for i, (t, p) in enumerate(zip(trials, points)):
-                rec = log.records.get(t.number)
-                if rec is None:
-                    todo.append(i)
-                    continue
-                if any(not _same(rec["point"][k], v) for k, v in p.items()):
-                    raise TuneError(f"{log.path}: trial {t.number} in the log does not match the "
-                                    "replayed search (different code or package versions?)")
-                records[i] = rec
-                result.replayed += 1
+            todo, records = replay(log, trials, points)
+            result.replayed += batch - len(todo)
             bar.update(batch - len(todo))
             todo_points = [space.assignments(points[i]) for i in todo]
             for j, outcome in runner.map(todo_points):
@@ -389,6 +379,25 @@ def tune(
             if on_generation is not None:
                 on_generation(number)
     return result
+
+
+def replay(log: "EvaluationLog", trials: Sequence[Any],
+           points: Sequence[Mapping[str, float]]) -> tuple[list[int], list[dict[str, Any] | None]]:
+    """What the log already holds of a batch of asked trials: ``(todo, records)``, the indices
+    still to evaluate and the logged records (None where to do). A logged point that is not the
+    one asked again means the search replays differently: refused (TuneError)."""
+    todo: list[int] = []
+    records: list[dict[str, Any] | None] = [None] * len(trials)
+    for i, (t, p) in enumerate(zip(trials, points)):
+        rec = log.records.get(t.number)
+        if rec is None:
+            todo.append(i)
+            continue
+        if any(not _same(rec["point"][k], v) for k, v in p.items()):
+            raise TuneError(f"{log.path}: trial {t.number} in the log does not match the "
+                            "replayed search (different code or package versions?)")
+        records[i] = rec
+    return todo, records
 
 
 def _same(a: float, b: float) -> bool:

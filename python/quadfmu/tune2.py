@@ -41,7 +41,7 @@ from dataclasses import dataclass
 from typing import Any, Callable, Mapping, Sequence
 
 from .sweep import Case
-from .tune import EvaluationLog, SearchSpace, TuneError, _distributions, _same, versions
+from .tune import EvaluationLog, SearchSpace, TuneError, _distributions, replay, versions
 
 PROTOCOL = 2
 
@@ -278,18 +278,8 @@ def tune(
             batch = min(population, budget - number)
             trials = [study.ask(dists) for _ in range(batch)]
             points = [dict(t.params) for t in trials]
-            records: list[dict[str, Any] | None] = [None] * batch
-            todo: list[int] = []
-            for i, (t, p) in enumerate(zip(trials, points)):
-                rec = log.records.get(t.number)
-                if rec is None:
-                    todo.append(i)
-                    continue
-                if any(not _same(rec["point"][k], v) for k, v in p.items()):
-                    raise TuneError(f"{log.path}: trial {t.number} in the log does not match the "
-                                    "replayed search (different code or package versions?)")
-                records[i] = rec
-                result.replayed += 1
+            todo, records = replay(log, trials, points)
+            result.replayed += batch - len(todo)
             bar.update(batch - len(todo))
             for j, outcome in runner.map([space.assignments(points[i]) for i in todo]):
                 i = todo[j]
