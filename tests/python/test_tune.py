@@ -17,6 +17,8 @@ from pathlib import Path
 
 import pytest
 
+from interrupting import Interrupting  # tests/python/interrupting.py
+
 from quadfmu.fmu import controller_variables
 from quadfmu.gains import load_gains
 from quadfmu.paths import repo_root
@@ -113,20 +115,6 @@ def test_tiny_tune_on_two_dask_workers_improves_and_equals_serial(spec, starts, 
     assert len((tmp_path / "dask.jsonl").read_text().splitlines()) == budget
 
 
-class _Interrupting:
-    """A runner that raises KeyboardInterrupt after ``limit`` evaluations (like Ctrl-C)."""
-
-    def __init__(self, inner, limit):
-        self.inner, self.limit, self.n = inner, limit, 0
-
-    def map(self, points):
-        for item in self.inner.map(points):
-            if self.n == self.limit:
-                raise KeyboardInterrupt
-            self.n += 1
-            yield item
-
-
 def test_resume_after_interrupt_gives_the_same_result(spec, starts, tmp_path):
     space = search_space("pid", starts)
     budget = 2 * popsize(len(space.dimensions))
@@ -135,7 +123,7 @@ def test_resume_after_interrupt_gives_the_same_result(spec, starts, tmp_path):
         full = _tune(space, runner, budget, 11, tmp_path / "full.jsonl")
         log = tmp_path / "cut.jsonl"
         with pytest.raises(KeyboardInterrupt):
-            _tune(space, _Interrupting(runner, budget // 2 + 3), budget, 11, log)
+            _tune(space, Interrupting(runner, budget // 2 + 3), budget, 11, log)
         assert len(log.read_text().splitlines()) == budget // 2 + 3  # the log is usable
         resumed = _tune(space, runner, budget, 11, log, resume=True)
     finally:

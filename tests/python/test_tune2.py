@@ -16,6 +16,8 @@ from pathlib import Path
 
 import pytest
 
+from interrupting import Interrupting  # tests/python/interrupting.py
+
 from quadfmu import cli, tune2
 from quadfmu.fmu import controller_variables
 from quadfmu.paths import repo_root
@@ -176,20 +178,6 @@ def test_same_seed_same_front_on_one_and_two_workers(spec, starts, cases, tmp_pa
     assert a.members[0]["constraints"]["startup"] == pytest.approx(1 / 1.1 - 1)
 
 
-class _Interrupting:
-    """A runner that raises KeyboardInterrupt after ``limit`` evaluations (like Ctrl-C)."""
-
-    def __init__(self, inner, limit):
-        self.inner, self.limit, self.n = inner, limit, 0
-
-    def map(self, points):
-        for item in self.inner.map(points):
-            if self.n == self.limit:
-                raise KeyboardInterrupt
-            self.n += 1
-            yield item
-
-
 def test_resume_after_an_interrupted_run_gives_the_same_front(spec, starts, cases, tmp_path):
     space = search_space("pid", starts)
     runner = SerialRunner(spec)
@@ -197,7 +185,7 @@ def test_resume_after_an_interrupted_run_gives_the_same_front(spec, starts, case
         full = _tune(space, runner, cases, tmp_path / "full.jsonl")
         log = tmp_path / "cut.jsonl"
         with pytest.raises(KeyboardInterrupt):
-            _tune(space, _Interrupting(runner, POP + 1), cases, log)
+            _tune(space, Interrupting(runner, POP + 1), cases, log)
         assert len(log.read_text().splitlines()) == POP + 1
         with log.open("a") as f:
             f.write('{"trial": 9, "poi')  # a torn last line, as a kill mid-write leaves
