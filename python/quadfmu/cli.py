@@ -241,7 +241,7 @@ def build_parser() -> argparse.ArgumentParser:
     tune_p.add_argument("--resume", action="store_true",
                         help="continue the evaluation log of an interrupted run")
     tune_p.add_argument("--stop", type=float, default=None,
-                        help="horizon of every case [s] (protocol 2: default 30, at least 20; "
+                        help="horizon of every case [s] (protocol 2: default 40, at least 20; "
                              "protocol 1: the scenario's, 40)")
     tune_p.add_argument("--allow-short", action="store_true",
                         help="protocol 2: allow --stop below 20 s (tests only)")

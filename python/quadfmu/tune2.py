@@ -60,8 +60,10 @@ NOISE_SEEDS: Mapping[str, int] = {
 #: The noise-free nominal paper case, for the start-up constraint's J.
 CLEAN_CASE = "paper-clean"
 
-#: Horizon of every case, s (the scenarios' own is 40 s; design §9 allows no less than 20 s).
-DEFAULT_STOP = 30.0
+#: Horizon of every case, s: the scenarios' own 40 s. Design §9 allows no less than 20 s, but a
+#: cut below 40 s drops the paper scenario's last disturbance segment (the step at t = 30 s):
+#: tuned with 30 s cases, the CGNFTSMC set tracked the full 40 s helix worse than its defaults.
+DEFAULT_STOP = 40.0
 MIN_STOP = 20.0
 
 #: Constraints (design §9).
