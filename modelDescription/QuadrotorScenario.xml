@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="QuadrotorScenario" guid="{b5d2e8f1-7c4a-4e39-a6b0-2f1d9c3e8a57}" description="Quadrotor scenario source (reference and disturbance profiles: paper, hover, step, figure-eight, gusts) with online tracking and control metrics (ISE, chatter, peak tilt, RMS)" author="Quadrotor FMU developers" version="0.1.0" copyright="Copyright (c) Quadrotor FMU developers" license="MIT OR Apache-2.0" generationTool="quadrotor-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="QuadrotorScenario" guid="{b5d2e8f1-7c4a-4e39-a6b0-2f1d9c3e8a57}" description="Quadrotor scenario source (reference and disturbance profiles: paper, hover, step, figure-eight, gusts, seeded random trajectories) with online tracking and control metrics (ISE, chatter, peak tilt, RMS)" author="Quadrotor FMU developers" version="0.1.0" copyright="Copyright (c) Quadrotor FMU developers" license="MIT OR Apache-2.0" generationTool="quadrotor-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="QuadrotorScenario" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -148,7 +148,7 @@
     <ScalarVariable name="rotor_jitter" valueReference="35" description="mean over the steps k &gt;= 1 with t_k &gt;= chatter_start of the sum over the rotors of |d omega_i| between consecutive steps (rotor-speed mode&apos;s chatter; 0 before any)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="scenario" valueReference="36" description="1 paper (helix + paper disturbances), 2 hover at (0, 0, 1), 3 step (0, 0, 0) -&gt; (1, 1, 1) at t = 1 s, 4 figure-eight x = sin(0.5t), y = 0.5 sin(t), z = 1, 5 gusts (hover + eight 1-cosine gusts)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="scenario" valueReference="36" description="1 paper (helix + paper disturbances), 2 hover at (0, 0, 1), 3 step (0, 0, 0) -&gt; (1, 1, 1) at t = 1 s, 4 figure-eight x = sin(0.5t), y = 0.5 sin(t), z = 1, 5 gusts (hover + eight 1-cosine gusts), 6 random (a smooth trajectory about the hover point drawn from seed)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1"/>
     </ScalarVariable>
     <ScalarVariable name="disturbance" valueReference="37" description="output the scenario&apos;s disturbance profile (false: zeros)" causality="parameter" variability="fixed" initial="exact">
@@ -163,8 +163,11 @@
     <ScalarVariable name="rms_start" valueReference="40" description="start of the RMS window" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="10"/>
     </ScalarVariable>
-    <ScalarVariable name="stop_time" valueReference="41" description="the scenario&apos;s default stop time (paper and figure8 40 s, hover and step 10 s, gusts 20 s); the metrics cover the steps actually done" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="stop_time" valueReference="41" description="the scenario&apos;s default stop time (paper, figure8 and random 40 s, hover and step 10 s, gusts 20 s); the metrics cover the steps actually done" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="s"/>
+    </ScalarVariable>
+    <ScalarVariable name="seed" valueReference="42" description="the random scenario&apos;s draw (its 32 bits; xoshiro256** seeded by SplitMix64: the same trajectory on every platform); the other scenarios ignore it" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -193,10 +196,10 @@
       <Unknown index="36" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="15" dependencies="37"/>
-      <Unknown index="16" dependencies="37"/>
-      <Unknown index="17" dependencies="37"/>
-      <Unknown index="18" dependencies="37"/>
+      <Unknown index="15" dependencies="37 43"/>
+      <Unknown index="16" dependencies="37 43"/>
+      <Unknown index="17" dependencies="37 43"/>
+      <Unknown index="18" dependencies="37 43"/>
       <Unknown index="19" dependencies="37 38 39"/>
       <Unknown index="20" dependencies="37 38 39"/>
       <Unknown index="21" dependencies="37 38 39"/>

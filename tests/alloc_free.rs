@@ -173,7 +173,7 @@ fn scenario_steps_allocate_nothing() {
         }
     };
     for logging_on in [false, true] {
-        for code in 1..=5 {
+        for code in 1..=6 {
             let mut s = Inst::ready::<Scenario>(logging_on, |i| {
                 i.set_integer(vr::<Scenario>("scenario"), code)
             });

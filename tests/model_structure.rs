@@ -128,7 +128,7 @@ fn draw<M>(v: &Variable<M>, d: Value, rng: &mut Rng) -> Value {
         Value::Integer(d) => Value::Integer(match name {
             "controller" => 1 + rng.below(4) as i32,
             "eso_method" | "input_mode" | "mode" => 1 + rng.below(2) as i32,
-            "scenario" => 1 + rng.below(5) as i32,
+            "scenario" => 1 + rng.below(6) as i32,
             _ => d, // exponents (drawn as sets), max_substeps
         }),
         Value::Real(d) => Value::Real(if v.causality == Causality::Input {
@@ -204,7 +204,7 @@ fn perturb<M: Model>(m: &M, k: &Variable<M>, rng: &mut Rng) -> Option<M> {
                 let alternatives: Vec<i32> = match k.name {
                     "controller" => (1..=4).collect(),
                     "eso_method" | "input_mode" | "mode" => (1..=2).collect(),
-                    "scenario" => (1..=5).collect(),
+                    "scenario" => (1..=6).collect(),
                     "max_substeps" => vec![i - 1, i + 1],
                     _ => (1..=17).step_by(2).collect(), // an exponent
                 };

@@ -5,7 +5,7 @@
 mod common;
 
 use common::*;
-use quadcore::scenario::{tilt, Scenario as Kind};
+use quadcore::scenario::{tilt, Profile, RandomTrajectory, Scenario as Kind, RANDOM_DEFAULT_SEED};
 use quadcore::sim::{run_paper, RunOptions};
 use quadcore::{ControllerParams, PlantParams};
 use quadrotor_fmu::models::{Controller, Plant, Scenario};
@@ -62,11 +62,17 @@ fn scenario(code: i32) -> Fmu {
     f
 }
 
-/// quadcore's `[x_ref, y_ref, z_ref, psi_ref, d1..d6]` at `t`.
+/// quadcore's `[x_ref, y_ref, z_ref, psi_ref, d1..d6]` at `t` (the random scenario's draw of
+/// the default seed).
 fn expected(kind: Kind, t: f64) -> Vec<f64> {
-    let r = kind.reference(t);
+    expected_seeded(kind, RANDOM_DEFAULT_SEED, t)
+}
+
+fn expected_seeded(kind: Kind, seed: i32, t: f64) -> Vec<f64> {
+    let p = Profile::new(kind, seed);
+    let r = p.reference(t);
     let mut v = vec![r.pos[0], r.pos[1], r.pos[2], r.psi];
-    v.extend_from_slice(&kind.disturbance(t));
+    v.extend_from_slice(&p.disturbance(t));
     v
 }
 
@@ -95,6 +101,85 @@ fn every_scenario_outputs_quadcores_profiles_at_the_communication_point() {
         assert_eq!(reals(&f, &profile), expected(kind, t + (end - t)));
         f.t = end;
     }
+}
+
+#[test]
+fn the_random_scenario_serves_the_draw_of_its_seed() {
+    let profile = vrs::<Scenario>(&PROFILE);
+    let seed = vr::<Scenario>("seed");
+    let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+    let mut runs = Vec::new();
+    for s in [1, 2, 1, -7] {
+        let f = Fmu::new::<Scenario>();
+        assert_eq!(f.set_integer(vr::<Scenario>("scenario"), 6), OK);
+        assert_eq!(f.set_integer(seed, s), OK);
+        f.init();
+        assert_eq!(reals(&f, &vrs::<Scenario>(&["stop_time"])), [40.0]);
+        let h = 0.05;
+        let mut t = 0.0;
+        let mut log = Vec::new();
+        for _ in 0..=400 {
+            let got = reals(&f, &profile);
+            assert_eq!(
+                bits(&got),
+                bits(&expected_seeded(Kind::Random, s, t)),
+                "seed {s} t {t}"
+            );
+            log.push(got);
+            assert_eq!(f.do_step(t, h), OK);
+            t += h;
+        }
+        // The seed is fixed once initialized.
+        assert_eq!(f.set_integer(seed, 3), ERROR);
+        f.assert_logged("fixed parameters");
+        runs.push(log);
+    }
+    // The same seed, the same trajectory (another instance); another seed, another one.
+    assert_eq!(runs[0], runs[2]);
+    assert_ne!(runs[0], runs[1]);
+    assert_ne!(runs[0], runs[3]);
+    // Starts at the hover point; no disturbance.
+    assert_eq!(
+        runs[1][0],
+        [0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    );
+    assert!(runs[1].iter().all(|v| v[4..] == [0.0; 6]));
+    // The default seed is RANDOM_DEFAULT_SEED's draw; after fmi2Reset the seed as set again.
+    let f = scenario(6);
+    assert_eq!(
+        bits(&reals(&f, &profile)),
+        bits(&expected_seeded(Kind::Random, RANDOM_DEFAULT_SEED, 0.0))
+    );
+    let f = Fmu::new::<Scenario>();
+    assert_eq!(f.set_integer(vr::<Scenario>("scenario"), 6), OK);
+    assert_eq!(f.set_integer(seed, 2), OK);
+    f.init();
+    assert_eq!(f.do_step(0.0, 20.0), OK);
+    let at20 = RandomTrajectory::new(2).reference(20.0);
+    assert_eq!(
+        reals(&f, &profile)[..4],
+        [at20.pos[0], at20.pos[1], at20.pos[2], at20.psi]
+    );
+    // fmi2Reset: every variable back to its start value (scenario 1, seed 1), set again.
+    unsafe {
+        assert_eq!(fmi2Reset(f.c), OK);
+    }
+    assert_eq!(f.set_integer(vr::<Scenario>("scenario"), 6), OK);
+    assert_eq!(f.set_integer(seed, 5), OK);
+    unsafe {
+        assert_eq!(
+            fmi2SetupExperiment(f.c, fmi2False, 0.0, 0.0, fmi2False, 0.0),
+            OK
+        );
+        assert_eq!(fmi2EnterInitializationMode(f.c), OK);
+        assert_eq!(fmi2ExitInitializationMode(f.c), OK);
+    }
+    assert_eq!(f.do_step(0.0, 20.0), OK);
+    let at20 = RandomTrajectory::new(5).reference(20.0);
+    assert_eq!(
+        reals(&f, &profile)[..4],
+        [at20.pos[0], at20.pos[1], at20.pos[2], at20.psi]
+    );
 }
 
 #[test]
@@ -327,7 +412,7 @@ fn start_time_sets_the_first_communication_point() {
 
 #[test]
 fn invalid_scenario_fails_at_exit_initialization_naming_the_variable() {
-    for bad in [0, 6, -1] {
+    for bad in [0, 7, -1] {
         let f = Fmu::new::<Scenario>();
         assert_eq!(f.set_integer(vr::<Scenario>("scenario"), bad), OK);
         unsafe {

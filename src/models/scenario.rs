@@ -16,14 +16,17 @@ use crate::fmi::model::{Dependencies, Documentation, Model, ModelError, Variabil
 use fmi2_export::table::{Table, Variables};
 use fmi2_export::{boolean, input, integer, real};
 use quadcore::controller::Reference;
-use quadcore::scenario::{MetricWindows, OnlineMetrics, Scenario as Kind};
+use quadcore::scenario::{MetricWindows, OnlineMetrics, Profile, Scenario as Kind};
 
 /// The scenario model.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct Scenario {
     /// `scenario` as set (validated at `apply_parameters`).
     code: i32,
-    kind: Kind,
+    /// `seed` as set: the `random` scenario's draw.
+    seed: i32,
+    /// The scenario of `code` with the draw of `seed` (made at `apply_parameters`).
+    profile: Profile,
     /// Output the scenario's disturbance profile (else zeros).
     disturbance: bool,
     /// Multiplies the disturbance profile.
@@ -44,10 +47,11 @@ pub struct Scenario {
 
 impl Default for Scenario {
     fn default() -> Self {
-        let kind = Kind::default();
+        let profile = Profile::default();
         let mut s = Self {
-            code: kind.code(),
-            kind,
+            code: profile.kind.code(),
+            seed: profile.random.seed,
+            profile,
             disturbance: true,
             gain: 1.0,
             windows: MetricWindows::default(),
@@ -67,9 +71,9 @@ impl Default for Scenario {
 impl Scenario {
     /// Reference and disturbance at `self.time`.
     fn refresh(&mut self) {
-        self.reference = self.kind.reference(self.time);
+        self.reference = self.profile.reference(self.time);
         self.d = if self.disturbance {
-            self.kind.disturbance(self.time).map(|d| self.gain * d)
+            self.profile.disturbance(self.time).map(|d| self.gain * d)
         } else {
             [0.0; 6]
         };
@@ -102,7 +106,7 @@ fn table() -> Variables<Scenario> {
     // Outputs at the communication point: functions of time only (the start time in
     // Initialization Mode: the independent variable, implicit in the XML); the metrics are 0
     // until the first step.
-    let reference = Dependencies { step: &[], init: &[&["scenario"]] };
+    let reference = Dependencies { step: &[], init: &[&["scenario", "seed"]] };
     let disturbance = Dependencies { step: &[], init: &[&["scenario", "disturbance", "disturbance_gain"]] };
     let none = Dependencies::NONE;
     t.output("x_ref", Some("m"), "reference x at the communication point", reference, |m| m.reference.pos[0]);
@@ -130,12 +134,14 @@ fn table() -> Variables<Scenario> {
     t.output("rotor_jitter", Some("rad/s"), "mean over the steps k >= 1 with t_k >= chatter_start of the sum over the rotors of |d omega_i| between consecutive steps (rotor-speed mode's chatter; 0 before any)", none, |m| m.metrics.rotor_jitter());
     // Parameters.
     let fixed = Variability::Fixed;
-    integer!(t, "scenario", fixed, "1 paper (helix + paper disturbances), 2 hover at (0, 0, 1), 3 step (0, 0, 0) -> (1, 1, 1) at t = 1 s, 4 figure-eight x = sin(0.5t), y = 0.5 sin(t), z = 1, 5 gusts (hover + eight 1-cosine gusts)"; code);
+    integer!(t, "scenario", fixed, "1 paper (helix + paper disturbances), 2 hover at (0, 0, 1), 3 step (0, 0, 0) -> (1, 1, 1) at t = 1 s, 4 figure-eight x = sin(0.5t), y = 0.5 sin(t), z = 1, 5 gusts (hover + eight 1-cosine gusts), 6 random (a smooth trajectory about the hover point drawn from seed)"; code);
     boolean!(t, "disturbance", fixed, "output the scenario's disturbance profile (false: zeros)"; disturbance);
     real!(t, "disturbance_gain", Variability::Tunable, None, "multiplies the disturbance profile"; gain);
     real!(t, "chatter_start", fixed, Some("s"), "start of the chatter window"; windows.chatter_start);
     real!(t, "rms_start", fixed, Some("s"), "start of the RMS window"; windows.rms_start);
-    t.calculated_parameter("stop_time", Variability::Fixed, Some("s"), "the scenario's default stop time (paper and figure8 40 s, hover and step 10 s, gusts 20 s); the metrics cover the steps actually done", &[&["scenario"]], |m| m.stop_time());
+    t.calculated_parameter("stop_time", Variability::Fixed, Some("s"), "the scenario's default stop time (paper, figure8 and random 40 s, hover and step 10 s, gusts 20 s); the metrics cover the steps actually done", &[&["scenario"]], |m| m.stop_time());
+    // Last, so that the value references of the variables before it stay as they were.
+    integer!(t, "seed", fixed, "the random scenario's draw (its 32 bits; xoshiro256** seeded by SplitMix64: the same trajectory on every platform); the other scenarios ignore it"; seed);
     t.finish()
 }
 
@@ -144,7 +150,7 @@ impl Model for Scenario {
     const MODEL_IDENTIFIER: &'static str = "QuadrotorScenario";
     const GUID: &'static str = "{b5d2e8f1-7c4a-4e39-a6b0-2f1d9c3e8a57}";
     const DESCRIPTION: &'static str = "Quadrotor scenario source (reference and disturbance \
-        profiles: paper, hover, step, figure-eight, gusts) with online tracking and control \
+        profiles: paper, hover, step, figure-eight, gusts, seeded random trajectories) with online tracking and control \
         metrics (ISE, chatter, peak tilt, RMS)";
     const DOCUMENTATION: Documentation = super::doc::SCENARIO;
 
@@ -154,13 +160,17 @@ impl Model for Scenario {
     }
 
     fn apply_parameters(&mut self) -> Result<(), ModelError> {
-        self.kind = Kind::from_code(self.code).ok_or_else(|| ModelError {
+        let kind = Kind::from_code(self.code).ok_or_else(|| ModelError {
             variable: Some("scenario"),
             message: format!(
-                "value {} is not 1 (paper), 2 (hover), 3 (step), 4 (figure8) or 5 (gusts)",
+                "value {} is not 1 (paper), 2 (hover), 3 (step), 4 (figure8), 5 (gusts) or 6 \
+                 (random)",
                 self.code
             ),
         })?;
+        if kind != self.profile.kind || self.seed != self.profile.random.seed {
+            self.profile = Profile::new(kind, self.seed);
+        }
         self.refresh();
         Ok(())
     }
@@ -172,7 +182,7 @@ impl Model for Scenario {
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), ModelError> {
         let mut next = self.metrics;
-        let r = self.kind.reference(t);
+        let r = self.profile.reference(t);
         next.sample(
             &self.windows,
             t,

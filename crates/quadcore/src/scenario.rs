@@ -1,15 +1,17 @@
 //! The paper's benchmark scenario (design §4): helix reference, disturbance profiles, start at rest
 //! at the origin, horizon 0–40 s; the other named scenarios of the Python package ([`Scenario`]:
-//! hover, step, figure-eight, gusts) and the online metrics a scenario FMU accumulates
-//! ([`OnlineMetrics`], design §8–§9).
+//! hover, step, figure-eight, gusts, and the seeded family of random smooth trajectories
+//! [`RandomTrajectory`]); a scenario with its draw ([`Profile`]); and the online metrics a
+//! scenario FMU accumulates ([`OnlineMetrics`], design §8–§9).
 //!
 //! These profiles are the only implementation: the scenario FMU (`QuadrotorScenario`) serves
 //! them to any FMI master (the Python package's loop included) and `quadsim` calls them
-//! directly, both at `t_k = k·h` with the `libm` crate's `sin`/`cos`.
+//! directly, both at `t_k = k·h` with the `libm` crate's `sin`/`cos`/`exp`.
 
 use serde::{Deserialize, Serialize};
 
 use crate::controller::Reference;
+use crate::noise::Xoshiro256StarStar;
 
 /// Horizon of the paper's simulation, s.
 pub const HORIZON: f64 = 40.0;
@@ -188,8 +190,248 @@ pub fn gusts_disturbance(t: f64) -> [f64; 6] {
     d
 }
 
+/// Sinusoids per axis of a [`RandomTrajectory`].
+pub const RANDOM_TERMS: usize = 3;
+/// Length of a [`RandomTrajectory`]'s ramp-in window `[0, RANDOM_RAMP]`, s: the sinusoids are
+/// faded in by [`ramp`] over it (the RMS window of design §9 starts after it, at 10 s).
+pub const RANDOM_RAMP: f64 = 8.0;
+/// The seed of the scenario FMU's `random` scenario when none is set.
+pub const RANDOM_DEFAULT_SEED: i32 = 1;
+/// What [`RandomTrajectory::new`] puts in the high 32 bits of its generator's seed (ASCII
+/// "rand"), so that its stream is never one of the sensor's (whose seeds are 32-bit) for any
+/// pair of seeds.
+pub const RANDOM_STREAM: u64 = 0x7261_6e64_0000_0000;
+/// The point a [`RandomTrajectory`] starts from, at rest, and moves about: the hover point
+/// `(0, 0, 1)`, `ψ = 0`.
+pub const RANDOM_CENTRE: [f64; 4] = [0.0, 0.0, 1.0, 0.0];
+
+/// The draw of one axis of a [`RandomTrajectory`]: the range its angular rates are drawn from
+/// and the bounds of the sums `Σ|a_i|`, `Σ|a_i|·ω_i`, `Σ|a_i|·ω_i²` its amplitudes are scaled
+/// to respect (so the axis's offset, rate and acceleration after the ramp are within them).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AxisLimits {
+    /// `ω_i` is uniform in `[omega_min, omega_max)`, rad/s.
+    pub omega_min: f64,
+    pub omega_max: f64,
+    /// Bound of `Σ|a_i|` (m or rad): the largest offset from [`RANDOM_CENTRE`].
+    pub position: f64,
+    /// Bound of `Σ|a_i|·ω_i` (m/s or rad/s).
+    pub velocity: f64,
+    /// Bound of `Σ|a_i|·ω_i²` (m/s² or rad/s²).
+    pub acceleration: f64,
+}
+
+/// Per axis `x, y, z, ψ`. Horizontal acceleration at most √2·0.8 = 1.13 m/s² after the ramp
+/// (and below 2 m/s² in it, [`RandomTrajectory::ramp_bounds`]), vertical 0.4 m/s², yaw
+/// 0.15 rad/s² about ψ = 0 within ±0.3 rad: well inside what the paper vehicle and the
+/// Hummingbird fly (tilt limit 35°, i.e. 6.9 m/s²; thrust-to-weight 2 and 3.6), also at 1.3×
+/// their mass.
+pub const RANDOM_LIMITS: [AxisLimits; 4] = [
+    AxisLimits {
+        omega_min: 0.2,
+        omega_max: 1.2,
+        position: 1.0,
+        velocity: 0.8,
+        acceleration: 0.8,
+    },
+    AxisLimits {
+        omega_min: 0.2,
+        omega_max: 1.2,
+        position: 1.0,
+        velocity: 0.8,
+        acceleration: 0.8,
+    },
+    AxisLimits {
+        omega_min: 0.2,
+        omega_max: 1.2,
+        position: 0.3,
+        velocity: 0.3,
+        acceleration: 0.4,
+    },
+    AxisLimits {
+        omega_min: 0.1,
+        omega_max: 0.6,
+        position: 0.3,
+        velocity: 0.2,
+        acceleration: 0.15,
+    },
+];
+
+/// The C∞ smooth step of the ramp-in window: `σ(t) = f(x)/(f(x) + f(1 − x))`, `x = t/`[`RANDOM_RAMP`],
+/// `f(x) = exp(−1/x)` for `x > 0` and 0 otherwise. So `σ = 0` for `t ≤ 0`, `σ = 1` for
+/// `t ≥ RANDOM_RAMP`, and every derivative of `σ` vanishes at both ends; its largest slope is
+/// `2/RANDOM_RAMP` (at the middle), its largest second derivative below `9.85/RANDOM_RAMP²`.
+pub fn ramp(t: f64) -> f64 {
+    let x = t / RANDOM_RAMP;
+    if x <= 0.0 {
+        0.0
+    } else if x >= 1.0 {
+        1.0
+    } else {
+        // Both terms underflow to 0 only far from where the other is ≥ e⁻¹: the sum is > 0.
+        let a = libm::exp(-1.0 / x);
+        let b = libm::exp(-1.0 / (1.0 - x));
+        a / (a + b)
+    }
+}
+
+/// One sinusoid `a·sin(ω·t + φ)` of a [`RandomTrajectory`].
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Term {
+    /// `a > 0` (m or rad).
+    pub amplitude: f64,
+    /// `ω > 0`, rad/s.
+    pub omega: f64,
+    /// `φ ∈ [0, 2π)`, rad.
+    pub phase: f64,
+}
+
+/// The `random` scenario's reference, a seeded family of smooth trajectories: per axis
+/// `j ∈ {x, y, z, ψ}`
+///
+/// `r_j(t) = c_j + σ(t) · Σ_{i<3} a_{ji}·sin(ω_{ji}·t + φ_{ji})`
+///
+/// with `c` = [`RANDOM_CENTRE`] and `σ` the C∞ [`ramp`] over `[0, RANDOM_RAMP]`: a sum of
+/// sinusoids (C∞), at `t = 0` at the hover point with every derivative zero (the start is a
+/// hover, the vehicle climbing to it from the origin as in the `hover` scenario). The draw
+/// ([`RandomTrajectory::new`]) depends on the seed only: xoshiro256** seeded by SplitMix64 with
+/// [`RANDOM_STREAM`]` | seed` (its 32 bits); per axis in the order x, y, z, ψ and per term three
+/// uniforms `U` in `[0, 1)`: a weight `w = 0.25 + 0.75·U`, `ω = ω_min + (ω_max − ω_min)·U`,
+/// `φ = 2π·U`; then `a_i = s·w_i` with `s = min(P/Σw_i, V/Σw_i·ω_i, A/Σw_i·ω_i²)` for the axis's
+/// [`RANDOM_LIMITS`] `P, V, A`. Integer arithmetic and IEEE `+ − × ÷` and the `libm` crate's
+/// `sin`/`exp`: the same numbers on every platform.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RandomTrajectory {
+    /// The seed as given.
+    pub seed: i32,
+    /// The terms per axis `x, y, z, ψ`.
+    pub terms: [[Term; RANDOM_TERMS]; 4],
+}
+
+impl Default for RandomTrajectory {
+    /// The draw of [`RANDOM_DEFAULT_SEED`].
+    fn default() -> Self {
+        Self::new(RANDOM_DEFAULT_SEED)
+    }
+}
+
+impl RandomTrajectory {
+    /// The trajectory of `seed` (see the type's documentation).
+    pub fn new(seed: i32) -> Self {
+        let mut rng = Xoshiro256StarStar::from_seed(RANDOM_STREAM | u64::from(seed as u32));
+        let mut terms = [[Term::default(); RANDOM_TERMS]; 4];
+        for (axis, limits) in terms.iter_mut().zip(&RANDOM_LIMITS) {
+            for term in axis.iter_mut() {
+                let weight = 0.25 + 0.75 * rng.next_f64();
+                let omega =
+                    limits.omega_min + (limits.omega_max - limits.omega_min) * rng.next_f64();
+                let phase = 2.0 * core::f64::consts::PI * rng.next_f64();
+                *term = Term {
+                    amplitude: weight,
+                    omega,
+                    phase,
+                };
+            }
+            let sum = |f: fn(&Term) -> f64| axis.iter().map(f).sum::<f64>();
+            let p = sum(|t| t.amplitude);
+            let v = sum(|t| t.amplitude * t.omega);
+            let a = sum(|t| t.amplitude * t.omega * t.omega);
+            let scale = (limits.position / p)
+                .min(limits.velocity / v)
+                .min(limits.acceleration / a);
+            for term in axis.iter_mut() {
+                term.amplitude *= scale;
+            }
+        }
+        Self { seed, terms }
+    }
+
+    /// The sum of an axis's sinusoids at `t` (before the ramp and the centre).
+    fn wave(terms: &[Term; RANDOM_TERMS], t: f64) -> f64 {
+        terms
+            .iter()
+            .map(|s| s.amplitude * libm::sin(s.omega * t + s.phase))
+            .sum()
+    }
+
+    /// The reference at `t`: `c + σ(t)·Σ a·sin(ω·t + φ)` per axis.
+    pub fn reference(&self, t: f64) -> Reference {
+        let sigma = ramp(t);
+        let r = |j: usize| RANDOM_CENTRE[j] + sigma * Self::wave(&self.terms[j], t);
+        Reference {
+            pos: [r(0), r(1), r(2)],
+            psi: r(3),
+        }
+    }
+
+    /// Per axis the sums `(Σ|a|, Σ|a|·ω, Σ|a|·ω²)`: bounds of the offset from the centre, the
+    /// rate and the acceleration after the ramp (each within the axis's [`RANDOM_LIMITS`]).
+    pub fn bounds(&self) -> [[f64; 3]; 4] {
+        self.terms.map(|axis| {
+            let mut b = [0.0; 3];
+            for s in &axis {
+                b[0] += s.amplitude;
+                b[1] += s.amplitude * s.omega;
+                b[2] += s.amplitude * s.omega * s.omega;
+            }
+            b
+        })
+    }
+
+    /// Per axis a bound of `|r̈|` inside the ramp window, from `r̈ = σ̈·w + 2σ̇·ẇ + σ·ẅ` with the
+    /// wave `w` and [`ramp`]'s `|σ̇| ≤ 2/T`, `|σ̈| ≤ 9.85/T²`: `9.85/T²·P + 4/T·V + A`.
+    pub fn ramp_bounds(&self) -> [f64; 4] {
+        let t = RANDOM_RAMP;
+        self.bounds()
+            .map(|[p, v, a]| 9.85 / (t * t) * p + 4.0 / t * v + a)
+    }
+}
+
+/// A scenario with its draw: what a scenario FMU instance serves. Only [`Scenario::Random`]
+/// reads the draw; it is made once ([`Profile::new`]), so serving the reference allocates and
+/// draws nothing.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Profile {
+    pub kind: Scenario,
+    /// The `random` scenario's trajectory (drawn for every kind, used by that one only).
+    pub random: RandomTrajectory,
+}
+
+impl Default for Profile {
+    fn default() -> Self {
+        Self::new(Scenario::default(), RANDOM_DEFAULT_SEED)
+    }
+}
+
+impl Profile {
+    /// `kind` with the random trajectory of `seed`.
+    pub fn new(kind: Scenario, seed: i32) -> Self {
+        Self {
+            kind,
+            random: RandomTrajectory::new(seed),
+        }
+    }
+
+    /// The raw reference at `t`.
+    pub fn reference(&self, t: f64) -> Reference {
+        match self.kind {
+            Scenario::Paper => paper_reference(t),
+            Scenario::Hover | Scenario::Gusts => hover_reference(t),
+            Scenario::Step => step_reference(t),
+            Scenario::Figure8 => figure8_reference(t),
+            Scenario::Random => self.random.reference(t),
+        }
+    }
+
+    /// The disturbance accelerations `[d1..d6]` at `t` ([`Scenario::disturbance`]).
+    pub fn disturbance(&self, t: f64) -> [f64; 6] {
+        self.kind.disturbance(t)
+    }
+}
+
 /// A named scenario: reference, disturbance profile and default stop time. [`Scenario::code`]
 /// is the scenario FMU's `scenario` parameter, [`Scenario::name`] the Python package's name.
+/// The reference is [`Profile::reference`] (the `random` scenario's depends on a seed).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Scenario {
     /// 1 — design §4: the helix with the paper's disturbances, 40 s.
@@ -203,16 +445,19 @@ pub enum Scenario {
     Figure8,
     /// 5 — hover under [`GUSTS`], 20 s.
     Gusts,
+    /// 6 — a [`RandomTrajectory`] about the hover point (seeded), no disturbance, 40 s.
+    Random,
 }
 
 impl Scenario {
     /// Every scenario, in code order.
-    pub const ALL: [Scenario; 5] = [
+    pub const ALL: [Scenario; 6] = [
         Scenario::Paper,
         Scenario::Hover,
         Scenario::Step,
         Scenario::Figure8,
         Scenario::Gusts,
+        Scenario::Random,
     ];
 
     pub fn code(self) -> i32 {
@@ -222,6 +467,7 @@ impl Scenario {
             Scenario::Step => 3,
             Scenario::Figure8 => 4,
             Scenario::Gusts => 5,
+            Scenario::Random => 6,
         }
     }
 
@@ -232,6 +478,7 @@ impl Scenario {
             3 => Some(Scenario::Step),
             4 => Some(Scenario::Figure8),
             5 => Some(Scenario::Gusts),
+            6 => Some(Scenario::Random),
             _ => None,
         }
     }
@@ -244,16 +491,7 @@ impl Scenario {
             Scenario::Step => "step",
             Scenario::Figure8 => "figure8",
             Scenario::Gusts => "gusts",
-        }
-    }
-
-    /// The raw reference at `t`.
-    pub fn reference(self, t: f64) -> Reference {
-        match self {
-            Scenario::Paper => paper_reference(t),
-            Scenario::Hover | Scenario::Gusts => hover_reference(t),
-            Scenario::Step => step_reference(t),
-            Scenario::Figure8 => figure8_reference(t),
+            Scenario::Random => "random",
         }
     }
 
@@ -261,7 +499,7 @@ impl Scenario {
     pub fn disturbance(self, t: f64) -> [f64; 6] {
         match self {
             Scenario::Paper => paper_disturbance(t),
-            Scenario::Hover | Scenario::Step | Scenario::Figure8 => [0.0; 6],
+            Scenario::Hover | Scenario::Step | Scenario::Figure8 | Scenario::Random => [0.0; 6],
             Scenario::Gusts => gusts_disturbance(t),
         }
     }
@@ -269,7 +507,7 @@ impl Scenario {
     /// Default stop time, s.
     pub fn stop(self) -> f64 {
         match self {
-            Scenario::Paper | Scenario::Figure8 => HORIZON,
+            Scenario::Paper | Scenario::Figure8 | Scenario::Random => HORIZON,
             Scenario::Hover | Scenario::Step => 10.0,
             Scenario::Gusts => 20.0,
         }
@@ -440,6 +678,10 @@ impl OnlineMetrics {
 mod tests {
     use super::*;
 
+    fn reference(kind: Scenario, t: f64) -> Reference {
+        Profile::new(kind, RANDOM_DEFAULT_SEED).reference(t)
+    }
+
     #[test]
     fn steps_end_by_the_stop_time() {
         assert_eq!(number_of_steps(40.0, 1e-3), 40_000);
@@ -455,17 +697,22 @@ mod tests {
             assert_eq!(Scenario::from_code(s.code()), Some(*s));
         }
         assert_eq!(Scenario::from_code(0), None);
-        assert_eq!(Scenario::from_code(6), None);
+        assert_eq!(Scenario::from_code(7), None);
         assert_eq!(Scenario::default(), Scenario::Paper);
         let stops = Scenario::ALL.map(Scenario::stop);
-        assert_eq!(stops, [40.0, 10.0, 10.0, 40.0, 20.0]);
+        assert_eq!(stops, [40.0, 10.0, 10.0, 40.0, 20.0, 40.0]);
+        let names = Scenario::ALL.map(Scenario::name);
+        assert_eq!(
+            names,
+            ["paper", "hover", "step", "figure8", "gusts", "random"]
+        );
     }
 
     #[test]
     fn paper_scenario_is_the_paper_profiles() {
         for k in 0..4100 {
             let t = k as f64 * 0.01;
-            assert_eq!(Scenario::Paper.reference(t), paper_reference(t));
+            assert_eq!(reference(Scenario::Paper, t), paper_reference(t));
             assert_eq!(Scenario::Paper.disturbance(t), paper_disturbance(t));
             // sincos gives the bits of sin and cos taken separately.
             let r = paper_reference(t);
@@ -480,24 +727,24 @@ mod tests {
             pos: [0.0, 0.0, 1.0],
             psi: 0.0,
         };
-        assert_eq!(Scenario::Hover.reference(7.0), hover);
-        assert_eq!(Scenario::Gusts.reference(7.0), hover);
+        assert_eq!(reference(Scenario::Hover, 7.0), hover);
+        assert_eq!(reference(Scenario::Gusts, 7.0), hover);
         assert_eq!(Scenario::Hover.disturbance(7.0), [0.0; 6]);
-        assert_eq!(Scenario::Step.reference(0.999).pos, [0.0; 3]);
-        assert_eq!(Scenario::Step.reference(1.0).pos, [1.0; 3]);
-        assert_eq!(Scenario::Step.reference(5.0).psi, 0.0);
+        assert_eq!(reference(Scenario::Step, 0.999).pos, [0.0; 3]);
+        assert_eq!(reference(Scenario::Step, 1.0).pos, [1.0; 3]);
+        assert_eq!(reference(Scenario::Step, 5.0).psi, 0.0);
         assert_eq!(Scenario::Step.disturbance(5.0), [0.0; 6]);
     }
 
     #[test]
     fn figure8_values() {
-        let r = Scenario::Figure8.reference(0.0);
+        let r = reference(Scenario::Figure8, 0.0);
         assert_eq!(r.pos, [0.0, 0.0, 1.0]);
         // t = π: x = sin(π/2) = 1, y = 0.5·sin(π) ≈ 0.
-        let r = Scenario::Figure8.reference(core::f64::consts::PI);
+        let r = reference(Scenario::Figure8, core::f64::consts::PI);
         assert!((r.pos[0] - 1.0).abs() < 1e-15 && r.pos[1].abs() < 1e-15);
         // t = π/2: x = sin(π/4) = √2/2, y = 0.5·sin(π/2) = 0.5.
-        let r = Scenario::Figure8.reference(core::f64::consts::FRAC_PI_2);
+        let r = reference(Scenario::Figure8, core::f64::consts::FRAC_PI_2);
         assert!((r.pos[0] - core::f64::consts::FRAC_1_SQRT_2).abs() < 1e-15);
         assert!((r.pos[1] - 0.5).abs() < 1e-15);
         assert_eq!(Scenario::Figure8.disturbance(3.0), [0.0; 6]);
@@ -696,6 +943,230 @@ mod tests {
             &[9.0; 4],
         );
         assert!(m.peak_tilt.abs() < 1e-7);
+    }
+
+    // ------------------------------------------------------------- the random scenario
+    /// `(r, ṙ, r̈)` of axis `j` at `t` by central differences (step `d`).
+    fn random_derivatives(tr: &RandomTrajectory, j: usize, t: f64, d: f64) -> [f64; 3] {
+        let r = |t: f64| {
+            let r = tr.reference(t);
+            [r.pos[0], r.pos[1], r.pos[2], r.psi][j]
+        };
+        let (m, c, p) = (r(t - d), r(t), r(t + d));
+        [c, (p - m) / (2.0 * d), (p - 2.0 * c + m) / (d * d)]
+    }
+
+    #[test]
+    fn ramp_is_a_smooth_step() {
+        assert_eq!((ramp(-1.0), ramp(0.0)), (0.0, 0.0));
+        assert_eq!((ramp(RANDOM_RAMP), ramp(RANDOM_RAMP + 5.0)), (1.0, 1.0));
+        // Symmetric about the middle, where it is exactly 1/2.
+        assert_eq!(ramp(0.5 * RANDOM_RAMP), 0.5);
+        for k in 1..100 {
+            let t = RANDOM_RAMP * k as f64 / 100.0;
+            assert!((ramp(t) + ramp(RANDOM_RAMP - t) - 1.0).abs() < 1e-15, "{t}");
+            assert!(ramp(t) >= ramp(t - RANDOM_RAMP / 100.0), "monotone at {t}");
+        }
+        // Flat at both ends (every derivative vanishes): within 3 % of the window,
+        // σ < exp(−1/0.03)/exp(−1/0.97) ≈ 9e-15.
+        let edge = 0.03 * RANDOM_RAMP;
+        assert!(ramp(edge) < 1e-14 && 1.0 - ramp(RANDOM_RAMP - edge) < 1e-14);
+        // The slope and curvature bounds RandomTrajectory::ramp_bounds uses.
+        let d = 1e-4;
+        let (mut slope, mut curvature) = (0.0f64, 0.0f64);
+        for k in 1..8000 {
+            let t = RANDOM_RAMP * k as f64 / 8000.0;
+            slope = slope.max(((ramp(t + d) - ramp(t - d)) / (2.0 * d)).abs());
+            curvature =
+                curvature.max(((ramp(t + d) - 2.0 * ramp(t) + ramp(t - d)) / (d * d)).abs());
+        }
+        assert!((slope * RANDOM_RAMP - 2.0).abs() < 1e-6, "{slope}");
+        assert!(curvature * RANDOM_RAMP * RANDOM_RAMP < 9.85, "{curvature}");
+        assert!(curvature * RANDOM_RAMP * RANDOM_RAMP > 9.8, "{curvature}");
+    }
+
+    #[test]
+    fn random_draw_depends_on_the_seed_only() {
+        for seed in [0, 1, 2, -1, i32::MAX, i32::MIN] {
+            assert_eq!(RandomTrajectory::new(seed), RandomTrajectory::new(seed));
+        }
+        assert_eq!(RandomTrajectory::default(), RandomTrajectory::new(1));
+        // Different seeds, different trajectories: well apart after the ramp.
+        let (a, b) = (RandomTrajectory::new(1), RandomTrajectory::new(2));
+        assert_ne!(a.terms, b.terms);
+        let apart = (0..300)
+            .map(|k| {
+                let t = 10.0 + 0.1 * k as f64;
+                let (ra, rb) = (a.reference(t), b.reference(t));
+                (0..3)
+                    .map(|i| (ra.pos[i] - rb.pos[i]).abs())
+                    .fold(0.0, f64::max)
+            })
+            .fold(0.0, f64::max);
+        assert!(apart > 0.1, "{apart}");
+        // Every seed of the first hundred differs from every other.
+        let draws: Vec<_> = (1..=100).map(RandomTrajectory::new).collect();
+        for (i, x) in draws.iter().enumerate() {
+            for y in &draws[i + 1..] {
+                assert_ne!(x.terms, y.terms);
+            }
+        }
+        // Pinned bits of seed 1 (computed once by this code: a change of the draw, its order or
+        // the generator shows here; the Wine test compares linux64 and win64).
+        let t = a.terms;
+        assert_eq!(
+            [
+                t[0][0].amplitude,
+                t[0][0].omega,
+                t[0][0].phase,
+                t[3][2].amplitude
+            ]
+            .map(f64::to_bits),
+            PINNED_SEED_1
+        );
+        let r = a.reference(20.0);
+        assert_eq!(
+            [r.pos[0], r.pos[1], r.pos[2], r.psi].map(f64::to_bits),
+            PINNED_SEED_1_AT_20
+        );
+    }
+
+    const PINNED_SEED_1: [u64; 4] = [
+        4594652056895599364,
+        4603984471101821438,
+        4606694502288977292,
+        4592844251487174919,
+    ];
+    const PINNED_SEED_1_AT_20: [u64; 4] = [
+        4598254441520134206,
+        4601109079949710653,
+        4606009626451758050,
+        13819994797245614304,
+    ];
+
+    #[test]
+    fn random_starts_at_the_hover_point_at_rest() {
+        for seed in 1..=20 {
+            let tr = RandomTrajectory::new(seed);
+            let r = tr.reference(0.0);
+            assert_eq!([r.pos[0], r.pos[1], r.pos[2], r.psi], RANDOM_CENTRE);
+            // Flat for the first 3 % of the ramp: no offset, rate or acceleration to speak of.
+            for k in 0..=24 {
+                let t = 0.01 * k as f64;
+                for (j, centre) in RANDOM_CENTRE.iter().enumerate() {
+                    let [p, v, a] = random_derivatives(&tr, j, t.max(1e-3), 1e-3);
+                    assert!((p - centre).abs() < 1e-14, "seed {seed} axis {j} t {t}");
+                    assert!(
+                        v.abs() < 1e-10 && a.abs() < 1e-7,
+                        "seed {seed} axis {j} t {t}"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn random_is_smooth_and_within_its_bounds() {
+        let d = 1e-3;
+        for seed in 1..=30 {
+            let tr = RandomTrajectory::new(seed);
+            let bounds = tr.bounds();
+            let ramp_bounds = tr.ramp_bounds();
+            for (j, limits) in RANDOM_LIMITS.iter().enumerate() {
+                let [p, v, a] = bounds[j];
+                let tol = 1.0 + 1e-12;
+                assert!(p <= limits.position * tol, "seed {seed} axis {j}");
+                assert!(v <= limits.velocity * tol, "seed {seed} axis {j}");
+                assert!(a <= limits.acceleration * tol, "seed {seed} axis {j}");
+                // One of the three binds.
+                let ratio = (p / limits.position)
+                    .max(v / limits.velocity)
+                    .max(a / limits.acceleration);
+                assert!((ratio - 1.0).abs() < 1e-12, "seed {seed} axis {j}");
+                for term in &tr.terms[j] {
+                    assert!(term.amplitude > 0.0);
+                    assert!((limits.omega_min..limits.omega_max).contains(&term.omega));
+                    assert!((0.0..2.0 * core::f64::consts::PI).contains(&term.phase));
+                }
+            }
+            // Horizontal acceleration below 2 m/s² everywhere (the ramp's bound), and the
+            // bounds of `bounds` after the ramp.
+            let horizontal = (ramp_bounds[0].powi(2) + ramp_bounds[1].powi(2)).sqrt();
+            assert!(horizontal < 2.0, "seed {seed}: {horizontal}");
+            let mut previous: Option<[[f64; 3]; 4]> = None;
+            for k in 1..4000 {
+                let t = 0.01 * k as f64;
+                let now: [[f64; 3]; 4] = core::array::from_fn(|j| random_derivatives(&tr, j, t, d));
+                for j in 0..4 {
+                    let [p, v, a] = now[j];
+                    let (pb, vb, ab) = if t < RANDOM_RAMP {
+                        (
+                            bounds[j][0],
+                            bounds[j][1] + 2.0 / RANDOM_RAMP * bounds[j][0],
+                            ramp_bounds[j],
+                        )
+                    } else {
+                        (bounds[j][0], bounds[j][1], bounds[j][2])
+                    };
+                    assert!(
+                        (p - RANDOM_CENTRE[j]).abs() <= pb + 1e-12,
+                        "seed {seed} {j} {t}"
+                    );
+                    assert!(
+                        v.abs() <= vb + 1e-6,
+                        "seed {seed} axis {j} t {t}: {v} > {vb}"
+                    );
+                    assert!(
+                        a.abs() <= ab + 1e-5,
+                        "seed {seed} axis {j} t {t}: {a} > {ab}"
+                    );
+                    // Continuous to the second derivative over 10 ms, through the ramp's end
+                    // too: the jerk is bounded (|Δr̈| ≤ 0.05 m/s² per 10 ms).
+                    if let Some(prev) = previous {
+                        assert!((prev[j][2] - a).abs() < 0.05, "seed {seed} axis {j} t {t}");
+                        assert!((prev[j][1] - v).abs() < 0.05 * 0.01 * 100.0);
+                    }
+                }
+                previous = Some(now);
+            }
+        }
+    }
+
+    #[test]
+    fn profiles_serve_the_scenarios() {
+        for kind in Scenario::ALL {
+            let (p1, p2) = (Profile::new(kind, 1), Profile::new(kind, 2));
+            for k in 0..50 {
+                let t = 0.8 * k as f64;
+                assert_eq!(p1.disturbance(t), kind.disturbance(t));
+                if kind == Scenario::Random {
+                    assert_eq!(p1.reference(t), RandomTrajectory::new(1).reference(t));
+                    assert_eq!(p2.reference(t), RandomTrajectory::new(2).reference(t));
+                } else {
+                    // The seed is the random scenario's only.
+                    assert_eq!(p1.reference(t), p2.reference(t));
+                }
+            }
+        }
+        assert_eq!(Scenario::Random.disturbance(12.0), [0.0; 6]);
+        assert_eq!(Profile::default(), Profile::new(Scenario::Paper, 1));
+    }
+
+    proptest::proptest! {
+        #[test]
+        fn every_seed_draws_a_finite_bounded_trajectory(seed in proptest::prelude::any::<i32>()) {
+            let tr = RandomTrajectory::new(seed);
+            for (j, b) in tr.bounds().iter().enumerate() {
+                let l = &RANDOM_LIMITS[j];
+                proptest::prop_assert!(b[0] <= l.position * (1.0 + 1e-12));
+                proptest::prop_assert!(b[1] <= l.velocity * (1.0 + 1e-12));
+                proptest::prop_assert!(b[2] <= l.acceleration * (1.0 + 1e-12));
+            }
+            for k in 0..200 {
+                let r = tr.reference(0.2 * k as f64);
+                proptest::prop_assert!(r.pos.iter().all(|v| v.is_finite()) && r.psi.is_finite());
+            }
+        }
     }
 
     #[test]
