@@ -128,8 +128,9 @@ def run(
 
     * ``controller``: ``"cgnftsmc"``, ``"nftsmc"``, ``"pdeso"``, ``"pid"`` or 1-4 (default: the
       gains file's, else CGNFTSMC); or a :class:`RunConfig`, then the only argument.
-    * ``scenario``: ``"paper"``, ``"hover"``, ``"step"``, ``"figure8"``, ``"gusts"`` (the
-      scenario FMU's) or a :class:`Scenario` with a reference/disturbance callable or arrays.
+    * ``scenario``: ``"paper"``, ``"hover"``, ``"step"``, ``"figure8"``, ``"gusts"``,
+      ``"random"`` (the scenario FMU's; ``Scenario("random", seed=3)`` for another draw than
+      seed 1) or a :class:`Scenario` with a reference/disturbance callable or arrays.
     * ``start_values``: ``{FMU variable: value}`` set before initialization, e.g.
       ``{"x.k1": 0.5, "plant.m": 2.2}`` (``controller.`` / ``plant.`` / ``scenario.`` when
       several FMUs have the name); they override the vehicle's and the gains' values.

@@ -6,6 +6,11 @@ Rust), which the fmpy loop steps beside the controller and the plant; none of it
 Python. A custom :class:`Scenario` gives its reference and/or disturbance as a callable of the
 time grid or as arrays sampled on it; a profile it does not give comes from the named scenario
 it names, and from nowhere (zero disturbance) when it names none.
+
+``Scenario("random", seed=3)`` is the scenario FMU's family of random smooth trajectories
+(``scenario`` 6, design §9's held-out draws): per axis x, y, z, ψ the hover point plus a sum of
+three sinusoids faded in over the first 8 s, drawn from the FMU's ``seed`` (default 1) by
+quadcore's own generator, so a seed gives the same trajectory on every platform.
 """
 
 from __future__ import annotations
@@ -23,7 +28,11 @@ from .names import DISTURBANCE, REFERENCE, SCENARIO_FMU, SCENARIO_OUTPUTS
 
 #: The scenario FMU's ``scenario`` codes by name.
 SCENARIO_CODES: Mapping[str, int] = MappingProxyType(
-    {"paper": 1, "hover": 2, "step": 3, "figure8": 4, "gusts": 5})
+    {"paper": 1, "hover": 2, "step": 3, "figure8": 4, "gusts": 5, "random": 6})
+#: The named scenarios drawn from the scenario FMU's ``seed`` parameter.
+SEEDED: tuple[str, ...] = ("random",)
+#: The scenario FMU's ``seed`` (an FMI Integer).
+SEED_VARIABLE = "seed"
 
 #: A profile: a callable of the (n,) array of communication points returning (n, columns), or
 #: an array of shape (n, columns) sampled at t_k = k*h.
@@ -59,7 +68,9 @@ class Scenario:
     its profiles: each a callable ``f(t) -> (n, columns)`` called once with the array of the
     communication points t_k = k*h, or an array sampled at them. With a name that is not a
     named scenario, ``reference`` is required and a missing disturbance is zero. ``stop``
-    overrides the default stop time (the named scenario's; for arrays their length).
+    overrides the default stop time (the named scenario's; for arrays their length). ``seed``
+    picks the draw of a seeded scenario (:data:`SEEDED`: ``"random"``; the scenario FMU's
+    ``seed``, default 1); the other scenarios take none.
     """
 
     name: str = "custom"
@@ -67,6 +78,7 @@ class Scenario:
     disturbance: Profile | None = None
     stop: float | None = None
     description: str = ""
+    seed: int | None = None
 
     def __post_init__(self) -> None:
         if not isinstance(self.name, str) or not self.name:
@@ -84,6 +96,15 @@ class Scenario:
                 raise ParameterError(f"scenario stop time must be positive and finite, got "
                                      f"{self.stop!r}")
             object.__setattr__(self, "stop", float(self.stop))
+        if self.seed is not None:
+            if isinstance(self.seed, bool) or not isinstance(self.seed, (int, np.integer)):
+                raise ParameterError(f"scenario seed must be an integer, got {self.seed!r}")
+            if not -2**31 <= int(self.seed) < 2**31:
+                raise ParameterError(f"scenario seed is an FMI Integer (32 bits), got {self.seed}")
+            if self.name not in SEEDED or self.reference is not None:
+                raise ParameterError(f"scenario {self.name!r} takes no seed (only the scenario "
+                                     f"FMU's {', '.join(SEEDED)} draws from one)")
+            object.__setattr__(self, "seed", int(self.seed))
 
     @property
     def code(self) -> int | None:
@@ -148,6 +169,9 @@ SCENARIOS: Mapping[str, Scenario] = MappingProxyType({
     "step": Scenario("step", description="1 m step in x, y, z at t = 1 s from the origin"),
     "figure8": Scenario("figure8", description="lemniscate x = sin 0.5t, y = 0.5 sin t at z = 1"),
     "gusts": Scenario("gusts", description="hover at (0, 0, 1) under deterministic 1-cosine gusts"),
+    "random": Scenario("random", description="a smooth random trajectory about the hover point "
+                       "(0, 0, 1), three sinusoids per axis faded in over 8 s, drawn from the "
+                       "scenario FMU's seed (Scenario('random', seed=N); default 1)"),
 })
 
 
@@ -166,7 +190,7 @@ def sample_scenario(name: str, t, fmu_dir: Path | None = None,
     """The named scenario's reference (n, 4) and disturbance (n, 6) at the increasing times
     ``t`` (t[0] is the start time), read from ``QuadrotorScenario.fmu``: its outputs at each
     communication point, stepped so that it lands on every t exactly. ``parameters`` are other
-    variables of the FMU (``disturbance_gain=0.5``)."""
+    variables of the FMU (``disturbance_gain=0.5``, ``seed=3``)."""
     from .fmu import FmuInstance
     from .paths import default_fmu_dir, scenario_fmu_path
 

@@ -86,7 +86,7 @@ from .names import (
 from .params import Assignment, controller_code, resolve, start_value_dict
 from .paths import default_fmu_dir, fmu_paths, scenario_fmu_path, sensor_fmu_path
 from .results import RunResult
-from .scenarios import Scenario, get_scenario
+from .scenarios import SEED_VARIABLE, Scenario, get_scenario
 
 #: Steps per progress-bar update / per inner loop chunk.
 _CHUNK = 1000
@@ -462,6 +462,8 @@ class CoSimulation:
             if s is not None:  # first: its stop_time is the default horizon
                 s.setup(0.0, self.config.stop)
                 s.set_value(s.variables["scenario"], self.scenario.code)
+                if self.scenario.seed is not None:
+                    s.set_value(s.variables[SEED_VARIABLE], self.scenario.seed)
                 s.enter_initialization()
             self.stop, self.n_steps = self._horizon()
             self._check_horizon()
@@ -773,6 +775,7 @@ class CoSimulation:
 
         return {
             "fmu_dir": str(cfg.fmu_dir), "controller": cfg.controller, "scenario": sc.name,
+            "scenario_seed": sc.seed,
             "step": cfg.step, "stop": self.stop, "n_steps": self.n_steps,
             "start_values": dict(cfg.start_values),
             "changes": [{"t": c.t, "name": c.name, "value": c.value, "on_refused": c.on_refused}

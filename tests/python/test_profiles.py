@@ -105,7 +105,8 @@ def test_gusts_by_hand(sample) -> None:
 
 
 def test_scenario_names() -> None:
-    assert set(SCENARIOS) == set(SCENARIO_CODES) == {"paper", "hover", "step", "figure8", "gusts"}
+    assert set(SCENARIOS) == set(SCENARIO_CODES) == {"paper", "hover", "step", "figure8", "gusts",
+                                                     "random"}
     paper = get_scenario("paper")
     assert paper.code == 1 and paper.reference_from_fmu and paper.disturbance_from_fmu
     assert paper.stop is None  # the scenario FMU's stop_time decides

@@ -83,7 +83,8 @@ def test_variables_and_causalities(scenario_fmu):
 
 def test_stop_times(fmu_dir):
     stops = {name: scenario_stop(name, fmu_dir) for name in SCENARIO_CODES}
-    assert stops == {"paper": 40.0, "hover": 10.0, "step": 10.0, "figure8": 40.0, "gusts": 20.0}
+    assert stops == {"paper": 40.0, "hover": 10.0, "step": 10.0, "figure8": 40.0, "gusts": 20.0,
+                     "random": 40.0}
 
 
 @pytest.fixture(scope="module")
