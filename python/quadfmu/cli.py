@@ -182,22 +182,32 @@ def build_parser() -> argparse.ArgumentParser:
     paper_p = sub.add_parser("paper", help="all four controllers on the paper scenario vs Table 3")
     paper_p.add_argument("--jobs", type=int, default=1, help="parallel runs (processes)")
     _common(paper_p)
-    report_p = sub.add_parser("report", help="judge the committed tuned sets on held-out cases "
-                              "(results/report/: report.json, convergence.png, "
-                              "tuned_vs_default.png)")
-    report_p.add_argument("--fmu-dir", type=Path, default=None, help="directory with the FMUs")
+    report_p = sub.add_parser("report", help="judge the protocol-2 fronts and shipped sets on "
+                              "design §9's held-out cases (results/report/: report.json, "
+                              "report.md, front_<vehicle>.png)")
+    report_p.add_argument("--fmu-dir", type=Path, default=None,
+                          help="directory with the FMUs and QuadrotorLoop.fmu (target/fmu)")
     report_p.add_argument("--tuning-dir", type=Path, default=None,
-                          help="the tuned sets to judge (default tuning/)")
+                          help="the tunings to judge: <dir>/<law>.front.json and <law>.json for "
+                               "the paper vehicle, <dir>/<vehicle>/ for a preset (default "
+                               "tuning/)")
+    report_p.add_argument("--vehicle", action="append", default=None, metavar="NAME",
+                          help="report this vehicle only: paper or a preset vehicles/NAME.json "
+                               "(repeatable; default paper and hummingbird)")
     report_p.add_argument("--out", type=Path, default=None,
-                          help="where report.json goes (default results/report/)")
+                          help="where report.json and report.md go (default results/report/)")
     report_p.add_argument("--img-dir", type=Path, default=None,
                           help="where the figures go (default: --out)")
+    report_p.add_argument("--stop", type=float, default=None,
+                          help="cut every case's horizon to at most this [s] (tests only; the "
+                               "report's own horizons are 20 and 40 s)")
     report_p.add_argument("--force", action="store_true",
                           help="allow --out/--img-dir to be committed directories")
     report_p.add_argument("--publish", action="store_true",
                           help="replace the committed report: tuning/report.json, "
-                               "docs/img/convergence.png and tuned_vs_default.png")
-    report_p.add_argument("--jobs", type=_positive_int, default=2, help="parallel runs")
+                               "tuning/report.md and docs/img/front_<vehicle>.png")
+    report_p.add_argument("--jobs", type=_positive_int, default=2,
+                          help="worker processes (1: in this process)")
     rob_p = sub.add_parser("robust", help="Monte Carlo of one controller on a vehicle (mass, "
                            "inertia and drag drawn, pose noise; Dask)")
     rob_p.add_argument("--controller", type=controller_id, required=True,
@@ -926,21 +936,39 @@ def cmd_robust(args: argparse.Namespace) -> int:
 
 
 def cmd_report(args: argparse.Namespace) -> int:
-    """``report``: the tuned sets on the paper scenario, with noise, and held out."""
-    from .report import main_report
+    """``report``: the protocol-2 fronts and shipped sets on the held-out cases (design §9)."""
+    import math
+
+    from . import report
 
     root = repo_root()
     if args.publish and (args.out is not None or args.img_dir is not None):
-        raise QuadFmuError("--publish writes tuning/report.json and docs/img/; leave out --out "
-                           "and --img-dir")
+        raise QuadFmuError("--publish writes tuning/report.json, tuning/report.md and "
+                           "docs/img/front_<vehicle>.png; leave out --out and --img-dir")
+    if args.publish and args.stop is not None:
+        raise QuadFmuError("--publish takes the report's own horizons; leave out --stop")
+    if args.stop is not None and not (math.isfinite(args.stop) and args.stop > 0):
+        raise QuadFmuError(f"--stop must be a positive number of seconds, not {args.stop:g}")
+    vehicles = tuple(dict.fromkeys(args.vehicle)) if args.vehicle else report.VEHICLES
     out = root / "tuning" if args.publish else (args.out or results_dir("report"))
     img_dir = root / "docs" / "img" if args.publish else (args.img_dir or out)
-    replaced = check_outputs([out / "report.json", img_dir / "convergence.png",
-                              img_dir / "tuned_vs_default.png"], args.force or args.publish,
-                             "--force or --publish")
-    doc = main_report(args.fmu_dir, args.tuning_dir, img_dir, args.jobs, out=out)
-    print(doc["markdown"])
-    print(f"wrote {out / 'report.json'} and the figures in {img_dir}")
+    replaced = check_outputs(report.output_files(out, img_dir, vehicles),
+                             args.force or args.publish, "--force or --publish")
+    tuning_dir = args.tuning_dir or data_path("tuning")
+    inputs = report.collect(tuning_dir, vehicles)  # the files checked before any FMU is loaded
+    if args.publish and all(li.front is None for laws in inputs.values() for li in laws.values()):
+        raise QuadFmuError(f"--publish: no protocol-2 front in {tuning_dir} for "
+                           f"{', '.join(vehicles)}; nothing to publish")
+    fmu_dir = _fmu_dir(args)
+    fmu_paths(fmu_dir)
+    for line in report.missing_lines(inputs):
+        print(line, file=sys.stderr)
+    doc = report.evaluate(fmu_dir, tuning_dir, vehicles, args.jobs, args.stop,
+                          progress=sys.stderr.isatty(), inputs=inputs)
+    doc["tuning_dir"] = str(report._relative(Path(tuning_dir), root))
+    written = report.write_report(doc, out, img_dir)
+    print(doc["markdown"], end="")
+    print(f"wrote {', '.join(str(p) for p in written)}")
     if (note := report_replaced(replaced)) is not None:
         print(note)
     return 0

@@ -1,4 +1,4 @@
-"""``paper`` (Table 3 three ways), pose noise, and the tuning report's tables and figures."""
+"""``paper`` (Table 3 three ways) and pose noise. The report (protocol 2) is tests/python/test_report.py."""
 
 from __future__ import annotations
 
@@ -8,11 +8,9 @@ import sys
 from pathlib import Path
 
 import numpy as np
-import pytest
 
 from quadfmu.names import CONTROLLERS
 from quadfmu import run
-from quadfmu.report import SETS, markdown, plot_convergence
 
 
 def test_paper_prints_table3_beside_table2_and_tuned(fmu_dir: Path, tmp_path: Path):
@@ -48,50 +46,3 @@ def test_pose_noise_reaches_the_controller_only_and_is_reproducible(fmu_dir: Pat
     assert np.array_equal(noisy.data, again.data)
     tv = lambda r: np.abs(np.diff(r.cols(("tau_x", "tau_y", "tau_z")), axis=0)).sum()  # noqa: E731
     assert tv(noisy) > 10 * tv(clean)
-
-
-def _fake_report() -> dict:
-    case = {"ise": {"x": 0.1, "y": 0.2, "z": 0.3}, "J": 0.6, "rms_mm": {"x": 1, "y": 2, "z": 3},
-            "chatter": 0.01, "peak_tilt_deg": 30.0, "max_abs_error": {}, "finite": True,
-            "startup_peak_m": 1.25}
-    cases = {c: dict(case) for c in ("paper", "paper+noise", "figure8", "gusts", "heavy")}
-    return {"results": {k: {s: cases for s in SETS} for k in CONTROLLERS}}
-
-
-def test_report_tables_list_every_controller_and_set():
-    text = markdown(_fake_report())
-    assert text.count("| paper Table 3 |") == 4
-    for s in SETS:
-        assert text.count(f"| {s} |") >= 4
-    assert "| CGNFTSMC | paper Table 3 | 0.4713 | 0.3208 | 1.287 |" in text
-    # the start-up's peak error beside the late RMS, in both tables
-    assert "start-up peak" in text.splitlines()[0] and "| 1.00, 2.00, 3.00 | 1.250 |" in text
-    assert "/ 3.00 / 1.250 |" in text
-
-
-def test_convergence_plot_draws_best_so_far_per_controller(tmp_path: Path):
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    for key in ("cgnftsmc", "pid"):
-        conv = [[0, 5.0, True], [1, 1e4, False], [2, 3.0, True], [3, 4.0, True]]
-        (tmp_path / f"{key}.json").write_text(json.dumps({"convergence": conv}))
-    captured = {}
-    real_savefig = plt.Figure.savefig
-
-    def spy(fig, path, *a, **k):
-        ax = fig.axes[0]
-        captured["lines"] = [(l.get_label(), list(l.get_xdata()), list(l.get_ydata()))
-                             for l in ax.get_lines()]
-        captured["ylabel"] = ax.get_ylabel()
-        return real_savefig(fig, path, *a, **k)
-
-    with pytest.MonkeyPatch.context() as mp:
-        mp.setattr(plt.Figure, "savefig", spy)
-        plot_convergence(tmp_path, tmp_path / "c.png")
-    assert (tmp_path / "c.png").stat().st_size > 0
-    assert [l[0] for l in captured["lines"]] == ["CGNFTSMC (J = 3)", "PID-PID (J = 3)"]
-    assert captured["lines"][0][1:] == ([1, 2, 3, 4], [5.0, 5.0, 3.0, 3.0])
-    assert "best feasible J" in captured["ylabel"]
