@@ -14,6 +14,10 @@
  *
  * usage: fmu_smoke <controller library> <plant library> [steps] [law] [trace [sensor library]]
  *   law: the controller's `controller` parameter (1..4), 0 or absent: the FMU's default
+ *
+ * `fmu_smoke scenario <scenario library> <steps> <seed>` instead steps QuadrotorScenario alone on
+ * its `random` scenario (6) with that seed and prints its reference outputs x_ref y_ref z_ref
+ * psi_ref at every communication point as bits: the random draw compared bit for bit.
  */
 #include <inttypes.h>
 #include <stdarg.h>
@@ -134,8 +138,44 @@ static fmi2Component start_sensor(struct Api *a) {
     return c;
 }
 
+/* The random scenario's reference, steps + 1 communication points of h = 1 ms, as bits. */
+static int scenario_trace(const char *path, int steps, int seed) {
+    struct Api a;
+    /* docs/interface.md: x_ref..psi_ref 14..17, scenario 36, seed 42. */
+    const fmi2ValueReference vr_ref[4] = {14, 15, 16, 17}, vr_scenario = 36, vr_seed = 42;
+    const int random = 6;
+    double r[4];
+    CHECK(load(path, &a), "load scenario library");
+    fmi2Component c = a.instantiate("scenario", 1, "{b5d2e8f1-7c4a-4e39-a6b0-2f1d9c3e8a57}", NULL,
+                                    &callbacks, 0, 1);
+    CHECK(c, "instantiate the scenario");
+    CHECK(a.set_int(c, &vr_scenario, 1, &random) == 0 && a.set_int(c, &vr_seed, 1, &seed) == 0,
+          "set scenario and seed");
+    CHECK(a.setup(c, 0, 0.0, 0.0, 0, 0.0) == 0 && a.enter(c) == 0 && a.exit(c) == 0,
+          "initialise the scenario");
+    const double h = 1e-3;
+    for (int k = 0; k <= steps; k++) {
+        CHECK(a.get(c, vr_ref, 4, r) == 0, "scenario getReal");
+        printf("%d", k);
+        for (int i = 0; i < 4; i++) {
+            uint64_t bits;
+            memcpy(&bits, &r[i], sizeof bits);
+            printf(" %016" PRIx64, bits);
+        }
+        printf("\n");
+        CHECK(k == steps || a.step(c, k * h, h, 1) == 0, "scenario doStep");
+    }
+    a.terminate(c);
+    a.free_instance(c);
+    return 0;
+}
+
 int main(int argc, char **argv) {
     struct Api ca, pa, sa;
+    if (argc > 1 && strcmp(argv[1], "scenario") == 0) {
+        CHECK(argc == 5, "usage: fmu_smoke scenario <scenario lib> <steps> <seed>");
+        return scenario_trace(argv[2], atoi(argv[3]), atoi(argv[4]));
+    }
     int steps = argc > 3 ? atoi(argv[3]) : 2000;
     int law = argc > 4 ? atoi(argv[4]) : 0;
     int trace = argc > 5 && strcmp(argv[5], "trace") == 0;

@@ -7,21 +7,24 @@
 # controller -> plant) for each of the four control laws under Wine (headless, WINEPREFIX in
 # target/wine/prefix) and natively, and fails unless every step's controller command, plant
 # state and measured pose (the sensor's noise stream), every logger message and the exit status
-# agree bit for bit.
+# agree bit for bit. Then QuadrotorScenario alone on its random scenario (seeds 1-5, 40 s): every
+# step's reference, the seeded draw, bit for bit.
 #
 # Wine 8.0 (Debian 12) lacks bcryptprimitives.dll, which Rust's std imports; the test-only shim
 # tests/native/bcryptprimitives_shim.c is built beside the host exe (README, "The win64 binary").
 # Installs nothing (make wine-check, and make test's set-up, install mingw-w64 and Wine as
 # root): needs gcc, x86_64-w64-mingw32-gcc, python3, and Debian's wine + wine64.
 #
-# env: WINE_TEST_STEPS (default 5000, h = 1 ms), WINE_TEST_LAWS (default "1 2 3 4")
+# env: WINE_TEST_STEPS (default 5000, h = 1 ms), WINE_TEST_LAWS (default "1 2 3 4"),
+#      WINE_TEST_SEEDS (the random scenario's, default "1 2 3 4 5"; 40 000 steps each)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 ROOT=$PWD
 OUT=target/wine
 STEPS=${WINE_TEST_STEPS:-5000}
 LAWS=${WINE_TEST_LAWS:-1 2 3 4}
-MODELS=(QuadrotorController QuadrotorPlant QuadrotorSensor)
+SEEDS=${WINE_TEST_SEEDS:-1 2 3 4 5}
+MODELS=(QuadrotorController QuadrotorPlant QuadrotorSensor QuadrotorScenario)
 CFLAGS=(-O1 -Wall -Wextra -Werror)
 LIMIT=(timeout 300)  # no run may hang CI (exit 124)
 
@@ -59,6 +62,8 @@ SO_C=$OUT/fmu/QuadrotorController/binaries/linux64/QuadrotorController.so
 SO_P=$OUT/fmu/QuadrotorPlant/binaries/linux64/QuadrotorPlant.so
 DLL_S=$OUT/fmu/QuadrotorSensor/binaries/win64/QuadrotorSensor.dll
 SO_S=$OUT/fmu/QuadrotorSensor/binaries/linux64/QuadrotorSensor.so
+DLL_R=$OUT/fmu/QuadrotorScenario/binaries/win64/QuadrotorScenario.dll
+SO_R=$OUT/fmu/QuadrotorScenario/binaries/linux64/QuadrotorScenario.so
 imports=$(x86_64-w64-mingw32-objdump -p "$DLL_C" | sed -n 's/^[[:space:]]*DLL Name: //p' | tr '\n' ' ')
 echo "wine-test: the win64 DLL imports: $imports"
 # Bit identity is expected because the math is the `libm` crate, compiled into both binaries
@@ -66,10 +71,10 @@ echo "wine-test: the win64 DLL imports: $imports"
 # C math functions the binaries define or import after all; the exact ones (sqrt, floor, ceil,
 # round, trunc, fmod, fma: correctly rounded by definition) cannot differ.
 MATH='^(a?(sin|cos|tan)h?|atan2|exp(2|m1)?|log(2|10|1p)?|pow|sqrt|cbrt|hypot|fmod|fma|floor|ceil|round|trunc)f?$'
-crt_math=$( { for f in "$DLL_C" "$DLL_P" "$DLL_S"; do x86_64-w64-mingw32-nm "$f" | awk -v f="${f##*/}" '{print $NF, f}'; done
-             for f in "$SO_C" "$SO_P" "$SO_S"; do nm "$f" | awk -v f="${f##*/}" '{sub(/@.*/, "", $NF); print $NF, f}'; done; } |
+crt_math=$( { for f in "$DLL_C" "$DLL_P" "$DLL_S" "$DLL_R"; do x86_64-w64-mingw32-nm "$f" | awk -v f="${f##*/}" '{print $NF, f}'; done
+             for f in "$SO_C" "$SO_P" "$SO_S" "$SO_R"; do nm "$f" | awk -v f="${f##*/}" '{sub(/@.*/, "", $NF); print $NF, f}'; done; } |
            awk -v re="$MATH" '$1 ~ re {print $1 " (" $2 ")"}' | sort -u | paste -sd ' ' || true)
-echo "wine-test: C math functions in the six binaries: ${crt_math:-none}"
+echo "wine-test: C math functions in the eight binaries: ${crt_math:-none}"
 
 # The host for both platforms; the shim beside the exe, where the loader looks first.
 # __USE_MINGW_ANSI_STDIO: mingw's C99 printf for the %.17g summary (the trace is printed as bits).
@@ -143,6 +148,31 @@ for law in $LAWS; do
          "$(wc -l <"$r.linux.err") logger messages; Wine run ${secs} s)"
     echo "       $(grep '^ise' "$r.linux.out")"
     echo "       $(grep '^final' "$r.linux.out" | cut -d' ' -f1-4) ..."
+    passed=$((passed + 1))
+done
+# The random scenario's draw: 40 s of its reference per seed.
+for seed in $SEEDS; do
+    r=$OUT/run/random$seed
+    what="random scenario, seed $seed, 40000 steps"
+    set +e
+    "${LIMIT[@]}" "$OUT/bin/fmu_smoke" scenario "$SO_R" 40000 "$seed" >"$r.linux.out" 2>"$r.linux.err"
+    rc_linux=$?
+    "${LIMIT[@]}" wine "$OUT/bin/fmu_smoke.exe" scenario "$(winpath "$DLL_R")" 40000 "$seed" \
+        >"$r.win64.raw" 2>"$r.win64.err.raw"
+    rc_win=$?
+    set -e
+    tr -d '\r' <"$r.win64.raw" >"$r.win64.out"
+    if [ "$rc_linux" -ne 0 ] || [ "$rc_win" -ne 0 ]; then
+        echo "FAILED $what: exit $rc_linux (linux64), $rc_win (win64)"; tail -2 "$r.linux.err" "$r.win64.err.raw"
+        failed=$((failed + 1)); continue
+    fi
+    rows=$(grep -c '^[0-9]' "$r.linux.out")
+    if [ "$rows" -ne 40001 ] || ! cmp -s "$r.linux.out" "$r.win64.out"; then
+        echo "FAILED $what: $rows rows; first difference (linux64 <, win64 >):"
+        diff "$r.linux.out" "$r.win64.out" | head -4 || true
+        failed=$((failed + 1)); continue
+    fi
+    echo "ok     $what: win64 under Wine = linux64 bit for bit ($((rows * 4)) doubles)"
     passed=$((passed + 1))
 done
 "${LIMIT[@]}" wineserver -w
