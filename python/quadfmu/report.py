@@ -532,9 +532,12 @@ def evaluate(fmu_dir: Path, tuning_dir: Path, vehicles: Sequence[str] = VEHICLES
              inputs: Mapping[str, Mapping[str, LawInput]] | None = None) -> dict[str, Any]:
     """The report document: every law's sets on every vehicle, measured (``inputs``: what
     :func:`collect` read, else read here)."""
+    import time
+
     from .simulation import versions
     from . import tune2
 
+    t0 = time.perf_counter()
     if inputs is None:
         inputs = collect(tuning_dir, vehicles)
     loop_fmu = Path(loop_fmu or Path(fmu_dir) / f"{LOOP_FMU}.fmu")
@@ -592,6 +595,8 @@ def evaluate(fmu_dir: Path, tuning_dir: Path, vehicles: Sequence[str] = VEHICLES
         results[(vehicle, law, i)] = assess(outcome, cases, prepared[vehicle]["rotor"])
     for vehicle, p in prepared.items():
         doc["vehicles"][vehicle] = _vehicle_doc(vehicle, p, results)
+    doc["measured"] = {"sets": len(tasks), "runs": len(tasks) * len(cases), "jobs": jobs,
+                       "wall_time_s": time.perf_counter() - t0}
     doc["markdown"] = markdown(doc)
     return doc
 

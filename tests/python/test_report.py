@@ -318,6 +318,8 @@ def test_report_measures_every_set_and_says_what_is_missing(tiny, loop_fmu):
     assert not set(doc["seeds"]["pose_noise"].values()) & set(tune2.NOISE_SEEDS.values())
     assert doc["seeds"]["random_scenario"] == [1, 2, 3, 4, 5, 6]
     assert "fmpy" in doc["versions"] and "QuadrotorLoop.fmu" in doc["versions"]
+    # 3 paper sets (the shipped one is a member), 2 Hummingbird sets, each over every case.
+    assert doc["measured"]["sets"] == 5 and doc["measured"]["runs"] == 5 * len(cases)
     for v in ("paper", "hummingbird"):
         assert (out / f"front_{v}.png").stat().st_size > 10_000
     md = (out / "report.md").read_text()
