@@ -58,6 +58,7 @@ from typing import Any, Iterable, Mapping, Sequence
 
 from .errors import ParameterError, QuadFmuError
 from .names import CONTROLLER_LABELS, CONTROLLERS, LOOP_FMU, PAPER_ISE
+from .paths import repo_root
 from .sweep import Case, CaseBatchSpec
 
 REPORT_VERSION = 2
@@ -233,7 +234,7 @@ def law_input(directory: Path, law: str, vehicle: str) -> LawInput:
     front_path, shipped_path = directory / f"{law}.front.json", directory / f"{law}.json"
     out = LawInput(law, front_path, shipped_path)
     if not front_path.exists():
-        why = f"no {front_path}"
+        why = f"no {front_path.name}"
         if shipped_path.is_file():
             try:
                 protocol = json.loads(shipped_path.read_text()).get("protocol", 1)
@@ -522,7 +523,7 @@ def collect(tuning_dir: Path, vehicles: Sequence[str] = VEHICLES) -> dict[str, d
 
 def missing_lines(inputs: Mapping[str, Mapping[str, LawInput]]) -> list[str]:
     """One line per law without a protocol-2 front, for stderr."""
-    return [f"quadfmu report: {vehicle} {law}: missing ({li.missing})"
+    return [f"quadfmu report: {vehicle} {law}: missing ({li.missing} in {li.front_path.parent})"
             for vehicle, laws in inputs.items() for law, li in laws.items()
             if li.missing is not None]
 
@@ -617,9 +618,11 @@ def _vehicle_doc(vehicle: str, p: Mapping[str, Any],
     laws: dict[str, Any] = {}
     measured_sets: dict[str, list[dict[str, Any]]] = {}
     for law, li in p["inputs"].items():
+        root = repo_root()
         entry: dict[str, Any] = {"label": CONTROLLER_LABELS[CONTROLLERS[law]],
-                                 "front_file": str(li.front_path),
-                                 "shipped_file": str(li.shipped_path) if li.shipped else None}
+                                 "front_file": str(_relative(li.front_path, root)),
+                                 "shipped_file": (str(_relative(li.shipped_path, root))
+                                                  if li.shipped else None)}
         if li.front is None:
             entry.update(status="missing", missing=li.missing)
             laws[law] = entry
@@ -822,7 +825,6 @@ def _relative(path: Path, root: Path) -> Path:
 def write_report(doc: dict[str, Any], out: Path, img_dir: Path) -> list[Path]:
     """Write the figures, report.md and report.json (the JSON naming the figures); the files
     written, removed again if one of them fails."""
-    from .paths import repo_root
     from .results import remove_files, write_json
 
     written: list[Path] = []

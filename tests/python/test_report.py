@@ -394,7 +394,9 @@ def test_bad_input_is_refused_naming_it(tmp_path, loop_fmu):
     # No front: missing, whatever the shipped file (a protocol-1 set is not this report's).
     front.unlink()
     li = report.collect(bad, ("paper",))["paper"]["pid"]
-    assert li.front is None and li.missing == f"no {front} (pid.json is protocol 1)"
+    assert li.front is None and li.missing == "no pid.front.json (pid.json is protocol 1)"
+    assert report.missing_lines({"paper": {"pid": li}}) == [
+        f"quadfmu report: paper pid: missing (no pid.front.json (pid.json is protocol 1) in {bad})"]
     # The CLI: one line, exit 2, nothing written.
     out = ["--out", str(tmp_path / "o"), "--stop", "1"]
     front.write_text("{not json")
