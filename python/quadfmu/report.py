@@ -23,8 +23,8 @@ between sets, the tuner's own machinery), on ``--jobs`` worker processes:
   and the step's settling, what is left there is the noise response (hover, step), the response
   to the gusts at 11-19 s (gusts), and tracking (random);
 * **Table 3**: the noise-free paper scenario, 40 s, nominal vehicle, for the paper's Table 3 ISE
-  (the tuner saw this case only as its start-up constraint, over 30 s; it is not part of the
-  held-out objectives).
+  (the tuner saw this case only as its start-up constraint, over its horizon, 40 s by
+  default; it is not part of the held-out objectives).
 
 **Held-out objectives**, as the training's: f1 = mean over the noisy held-out cases of
 ``rms.norm`` (RMS of |e| over t ∈ [10 s, T)), f2 = mean of ``chatter`` (``rotor_jitter`` for a
