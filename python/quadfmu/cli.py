@@ -774,19 +774,18 @@ def cmd_tune(args: argparse.Namespace) -> int:
                   wall=time.perf_counter() - t0)
     paths = [out / f"{key}.json", out / f"{key}.front.json", out / f"{key}.ssv"]
     replaced = _replacing(paths) if args.force else []
-    v = None if vehicle is None else {"name": vehicle.name, "plant": dict(vehicle.plant),
-                                      "controller": dict(vehicle.controller)}
+    # Every gains file names its vehicle (the paper's: the FMU defaults, no preset).
+    v = {"name": "paper"} if vehicle is None else {
+        "name": vehicle.name, "plant": dict(vehicle.plant), "controller": dict(vehicle.controller)}
     front = tune2.front_document(result, **common)
-    if v is not None:
-        front["vehicle"] = v
+    front["vehicle"] = v
     out.mkdir(parents=True, exist_ok=True)
     write_json(front, paths[1])  # the front even when no member qualifies for shipping
     try:
         shipped = tune2.shipped_document(result, **common)
     except TuneError as err:
         raise TuneError(f"{err}; wrote the front {paths[1]}") from None
-    if v is not None:
-        shipped["vehicle"] = v
+    shipped["vehicle"] = v
     write_json(shipped, paths[0])
     write_ssv(paths[2], shipped["parameters"], f"{key} tuned, protocol 2 (seed {args.seed}, "
               f"{args.budget} candidates)")

@@ -46,7 +46,15 @@ def test_every_gains_file_records_its_vehicle_and_protocol() -> None:
         assert isinstance(vehicle, dict) and vehicle.get("name"), p
         assert vehicle["name"] == (p.parent.name if p.parent.name != "tuning" else "paper"), p
         assert "protocol" in doc, p
-        assert doc["protocol"] == (None if p.stem == "paper-table2" else 1), p
+        # paper-table2 is no tuning; a set with a front beside it is protocol 2's, one without
+        # (made before protocol 2 shipped sets for its vehicle) protocol 1's.
+        if p.stem == "paper-table2":
+            assert doc["protocol"] is None, p
+        elif p.name.endswith(".front.json"):
+            assert doc["protocol"] == 2, p
+        else:
+            front = p.with_name(f"{p.stem}.front.json")
+            assert doc["protocol"] == (2 if front.is_file() else 1), p
 
 
 def test_a_set_for_another_vehicle_is_refused(fmu_dir: Path, tmp_path: Path) -> None:

@@ -220,6 +220,7 @@ def test_cli_writes_front_shipped_set_and_ssv_that_run_applies(fmu_dir, loop_fmu
         assert (d["protocol"], d["controller"], d["seed"], d["budget"]) == (2, "pdeso", 2, BUDGET)
         assert d["wall_time_s"] > 0 and "optuna" in d["versions"]
         assert {"f1", "f2", "J"} <= set(d["defaults"])
+        assert d["vehicle"] == {"name": "paper"}  # every gains file names its vehicle
     assert doc["f2"] <= doc["defaults"]["f2"] and doc["feasible"]
     assert doc["trial"] in [m["trial"] for m in front["members"]]
     assert all(m["feasible"] and set(m["constraints"]) == {"bounded", "tilt", "startup"}
