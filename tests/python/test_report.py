@@ -20,6 +20,7 @@ import pytest
 from quadfmu import report, run, tune2
 from quadfmu.errors import ParameterError
 from quadfmu.scenarios import SCENARIO_CODES, Scenario, sample_scenario
+from reference_prng import uniforms as _uniforms  # tests/python/reference_prng.py
 
 ROOT = Path(__file__).resolve().parents[2]
 #: Past the chatter window's start (3 s): every activity is measured.
@@ -41,38 +42,6 @@ def _one_line(proc: subprocess.CompletedProcess, *named: str) -> str:
 
 
 # ------------------------------------------------------------- the random scenario, independently
-M64 = (1 << 64) - 1
-
-
-def _splitmix(seed: int):
-    state = seed
-    while True:
-        state = (state + 0x9E3779B97F4A7C15) & M64
-        z = state
-        z = ((z ^ (z >> 30)) * 0xBF58476D1CE4E5B9) & M64
-        z = ((z ^ (z >> 27)) * 0x94D049BB133111EB) & M64
-        yield z ^ (z >> 31)
-
-
-def _rotl(x: int, k: int) -> int:
-    return ((x << k) | (x >> (64 - k))) & M64
-
-
-def _uniforms(seed: int):
-    """xoshiro256** 1.0 seeded by four SplitMix64 outputs, top 53 bits as [0, 1) (from the
-    algorithms' papers, not from the Rust code)."""
-    sm = _splitmix(seed)
-    s = [next(sm) for _ in range(4)]
-    while True:
-        result = (_rotl((s[1] * 5) & M64, 7) * 9) & M64
-        t = (s[1] << 17) & M64
-        s[2] ^= s[0]
-        s[3] ^= s[1]
-        s[1] ^= s[2]
-        s[0] ^= s[3]
-        s[2] ^= t
-        s[3] = _rotl(s[3], 45)
-        yield (result >> 11) * 2.0 ** -53
 
 
 #: The FMU documentation's draw: per axis x, y, z, psi the rate range and the bounds of

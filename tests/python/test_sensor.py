@@ -32,40 +32,15 @@ from quadfmu.names import (
     SENSOR_SIGMAS,
 )
 from quadfmu.simulation import LoopFmus, pose_noise_parameters, simulate
+from reference_prng import uniforms  # tests/python/reference_prng.py
 
 H = 1e-3
 NOISE = (1e-3, 1e-3, 77)  # 1 mm, 1 mrad: the tuning protocol's noise
-M64 = (1 << 64) - 1
-
 
 # ----------------------------------------------------------------- the algorithm, independently
-def _splitmix64(state: int):
-    while True:
-        state = (state + 0x9E3779B97F4A7C15) & M64
-        z = state
-        z = ((z ^ (z >> 30)) * 0xBF58476D1CE4E5B9) & M64
-        z = ((z ^ (z >> 27)) * 0x94D049BB133111EB) & M64
-        yield z ^ (z >> 31)
-
-
 def _normals(seed: int):
     """N(0, 1) deviates of ``seed`` (its 32 bits): xoshiro256** seeded by SplitMix64, polar method."""
-    sm = _splitmix64(seed & 0xFFFFFFFF)
-    s = [next(sm) for _ in range(4)]
-
-    def rotl(x: int, k: int) -> int:
-        return ((x << k) | (x >> (64 - k))) & M64
-
-    def uniform() -> float:
-        r = (rotl((s[1] * 5) & M64, 7) * 9) & M64
-        t = (s[1] << 17) & M64
-        s[2] ^= s[0]
-        s[3] ^= s[1]
-        s[1] ^= s[2]
-        s[0] ^= s[3]
-        s[2] ^= t
-        s[3] = rotl(s[3], 45)
-        return (r >> 11) * 2.0 ** -53
+    uniform = uniforms(seed & 0xFFFFFFFF).__next__
 
     while True:
         while True:
