@@ -206,7 +206,9 @@ def test_gains_file_errors_name_the_variable_and_the_file(fmu_dir, tmp_path):
     assert str(refused) in r.stderr and "x.omega_c = -1 must be finite and > 0" in r.stderr
 
 
-COMMITTED = sorted(p for p in TUNING.glob("**/*.json") if p.name != "report.json")
+# The gains files (a protocol-2 front, <law>.front.json, is the tuner's record, not a set).
+COMMITTED = sorted(p for p in TUNING.glob("**/*.json")
+                   if p.name != "report.json" and not p.name.endswith(".front.json"))
 
 
 @pytest.mark.parametrize("path", COMMITTED,
