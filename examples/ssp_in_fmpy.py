@@ -46,20 +46,21 @@ def main() -> None:
     args = parser.parse_args()
     ssp = args.ssp or quadfmu.RunConfig().fmu_dir / "QuadrotorLoop.ssp"
 
-    # Parameters are named <component>.<variable>, as the .ssv binds them.
-    parameters = bound_parameters(ssp, {"controller.controller": str(args.controller),
-                                        "scenario.scenario": str(args.scenario)})
+    # Parameters are named <component>.<variable>, as the .ssv binds them (components
+    # Scenario, Sensor, Controller, Plant).
+    parameters = bound_parameters(ssp, {"Controller.controller": str(args.controller),
+                                        "Scenario.scenario": str(args.scenario)})
     # stop just short of a multiple of h: the steps from t_k < stop, as quadfmu.run takes them
     rows = simulate_ssp(str(ssp), start_time=0.0, stop_time=args.stop - args.step / 2,
                         step_size=args.step, parameter_set=parameters)
 
     # One row per step (the values after the step from t_k); columns <component>.<variable>.
-    e = np.column_stack([rows[f"scenario.{a}_ref"] - rows[f"plant.{a}"] for a in "xyz"])
+    e = np.column_stack([rows[f"Scenario.{a}_ref"] - rows[f"Plant.{a}"] for a in "xyz"])
     late = np.linalg.norm(e[len(e) // 2:], axis=1)
     print(f"{len(rows)} rows, columns such as {', '.join(rows.dtype.names[1:5])}")
-    print(f"position at the end: {[float(rows[f'plant.{a}'][-1]) for a in 'xyz']}")
+    print(f"position at the end: {[float(rows[f'Plant.{a}'][-1]) for a in 'xyz']}")
     print(f"ISE x y z (the scenario FMU's): "
-          f"{' '.join(repr(float(rows[f'scenario.ise.{a}'][-1])) for a in 'xyz')}")
+          f"{' '.join(repr(float(rows[f'Scenario.ise.{a}'][-1])) for a in 'xyz')}")
     print(f"RMS |e| over the second half: {1e3 * np.sqrt(np.mean(late ** 2)):.3f} mm")
 
 

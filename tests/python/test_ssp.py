@@ -5,6 +5,7 @@
   fed exactly once, and the list is the container's (quadfmu.interop.container.links);
 * the .ssd and .ssv validate against the SSP 1.0 XSDs (fmpy's copies); a broken one does not;
 * two builds are byte-identical, the FMUs inside are the built ones;
+* no bound name repeats its component's name (OMSimulator's Python SSP layer would drop it);
 * the parameters bound in the .ssv reach the FMUs (a changed scenario code changes the run);
 * fmpy's SSP master is the Jacobi master quadfmu.interop.ssp describes: bit for bit against a hand-written
   Jacobi loop over the same FMUs (connectors start at 0, every FMU stepped on the outputs of the
@@ -123,6 +124,31 @@ def test_ssd_and_ssv_validate_against_the_ssp_1_0_schema(ssp_path, tmp_path):
         ssp.validate(broken)
 
 
+def test_no_bound_name_repeats_its_component(ssp_path):
+    # OMSimulator 3.0's Python SSP layer drops every part of a bound name that occurs in the
+    # component's path (quadfmu.interop.ssp): with a component "scenario", "scenario.scenario"
+    # reached it as "scenario." and crashed it. Every bound name here is <Component>.<variable>
+    # with no part of <variable> equal to the component's or the system's name; so are the names
+    # of the tuned sets, which a user binds to the Controller component.
+    with zipfile.ZipFile(ssp_path) as z:
+        ssv = ET.fromstring(z.read(ssp.SSV))
+    names = [p.get("name") for p in ssv.iterfind("ssv:Parameters/ssv:Parameter", NS)]
+    components = {name for name, _ in ssp.COMPONENTS}
+    assert {n.split(".", 1)[0] for n in names} == components
+    assert "Scenario.scenario" in names and "Controller.controller" in names
+    for n in names:
+        component, variable = n.split(".", 1)
+        assert not set(variable.split(".")) & {ssp.LOOP, component}, n
+    root = Path(__file__).resolve().parents[2]
+    for path in sorted((root / "tuning").rglob("*.ssv")):
+        for p in ET.parse(path).getroot().iterfind("ssv:Parameters/ssv:Parameter", NS):
+            ssp.check_names("Controller", p.get("name"))
+    with pytest.raises(ValueError, match="'scenario' repeats its path QuadrotorLoop.scenario"):
+        ssp.check_names("scenario", "scenario")
+    with pytest.raises(ValueError, match="'Plant'"):
+        ssp.check_names("Plant", "Plant.x")
+
+
 def test_archive_is_deterministic_and_holds_the_built_fmus(ssp_path, fmu_dir, tmp_path):
     again = ssp.build_ssp(fmu_dir, tmp_path / "again.ssp")
     assert again.read_bytes() == ssp_path.read_bytes()
@@ -135,37 +161,37 @@ def test_archive_is_deterministic_and_holds_the_built_fmus(ssp_path, fmu_dir, tm
 def test_bound_parameters_reach_the_fmus(ssp_path, tmp_path):
     ps = ssp.bound_parameters(ssp_path)
     values = {p.name: p.value for p in ps.parameters}
-    assert values["controller.allocation"] == 0.0  # the .ssv's "false", as fmpy needs it
-    assert values["scenario.disturbance"] == 1.0
-    assert values["scenario.scenario"] == "1"
+    assert values["Controller.allocation"] == 0.0  # the .ssv's "false", as fmpy needs it
+    assert values["Scenario.disturbance"] == 1.0
+    assert values["Scenario.scenario"] == "1"
     # the pose noise: the sensor's sigmas on the pose and its seed, at their defaults (none)
-    assert {k: float(v) for k, v in values.items() if k.startswith("sensor.")} == {
-        **{f"sensor.sigma.{c}": 0.0 for c in ("x", "y", "z", "phi", "theta", "psi")},
-        "sensor.seed": 0.0}
+    assert {k: float(v) for k, v in values.items() if k.startswith("Sensor.")} == {
+        **{f"Sensor.sigma.{c}": 0.0 for c in ("x", "y", "z", "phi", "theta", "psi")},
+        "Sensor.seed": 0.0}
     # the same archive with the hover scenario bound: the reference becomes (0, 0, 1)
     hover = tmp_path / "hover.ssp"
     with zipfile.ZipFile(ssp_path) as z, zipfile.ZipFile(hover, "w") as out:
         for info in z.infolist():
             data = z.read(info)
             if info.filename == ssp.SSV:
-                data = data.replace(b'name="scenario.scenario">\n      <ssv:Integer value="1"',
-                                    b'name="scenario.scenario">\n      <ssv:Integer value="2"')
+                data = data.replace(b'name="Scenario.scenario">\n      <ssv:Integer value="1"',
+                                    b'name="Scenario.scenario">\n      <ssv:Integer value="2"')
                 assert b'value="2"' in data
             out.writestr(info, data)
     rows = ssp.simulate(hover, stop_time=0.05, step_size=H)
-    assert rows["scenario.z_ref"][-1] == 1.0 and rows["scenario.x_ref"][-1] == 0.0
+    assert rows["Scenario.z_ref"][-1] == 1.0 and rows["Scenario.x_ref"][-1] == 0.0
     rows = ssp.simulate(ssp_path, stop_time=0.05, step_size=H)
-    assert rows["scenario.z_ref"][-1] > 2.0  # the paper's climbing helix
+    assert rows["Scenario.z_ref"][-1] > 2.0  # the paper's climbing helix
 
 
 def test_fmpy_ssp_master_is_a_jacobi_master_bit_for_bit(ssp_path, fmu_dir):
     rows = ssp.simulate(ssp_path, stop_time=1.0, step_size=H)
     hand = jacobi_loop(fmu_dir, 1.0, H, zero_start=True)
     assert len(rows) == len(hand["x"])
-    for name, column in (("x", "plant.x"), ("z", "plant.z"), ("thrust", "controller.thrust")):
+    for name, column in (("x", "Plant.x"), ("z", "Plant.z"), ("thrust", "Controller.thrust")):
         np.testing.assert_array_equal(rows[column], hand[name], err_msg=column)
     # the first step ran on zero connectors: the plant fell for one step with thrust 0
-    assert rows["plant.z"][0] < 0
+    assert rows["Plant.z"][0] < 0
 
 
 def test_fmpy_ssp_run_agrees_with_the_fmpy_loop(ssp_path, fmu_dir):
@@ -175,11 +201,11 @@ def test_fmpy_ssp_run_agrees_with_the_fmpy_loop(ssp_path, fmu_dir):
     n = len(loop)
     assert len(rows) == n
     j_loop = ise["x"] + ise["y"] + ise["z"]
-    j_ssp = sum(float(rows[f"scenario.ise.{a}"][-1]) for a in "xyz")
+    j_ssp = sum(float(rows[f"Scenario.ise.{a}"][-1]) for a in "xyz")
     print(f"J two-FMU loop {j_loop:.6g}, SSP in fmpy {j_ssp:.6g}, relative {j_ssp / j_loop - 1:+.3%}")
     assert abs(j_ssp / j_loop - 1) < RTOL_J
     # SSP row k holds the outputs after the step [t_k, t_k + h): the loop's sample k + 1
     for axis in "xyz":
-        diff = np.max(np.abs(rows[f"plant.{axis}"][:-1] - loop.col(axis)[1:]))
+        diff = np.max(np.abs(rows[f"Plant.{axis}"][:-1] - loop.col(axis)[1:]))
         print(f"max |d{axis}| = {diff:.3g} m")
         assert diff < ATOL_POSE, axis

@@ -56,7 +56,7 @@ def ssp_fmpy(fmu_dir: Path, h: float, stop: float = STOP) -> dict[str, Any]:
     # stop − h/2 gives exactly the steps t_k < stop.
     rows = ssp.simulate(fmu_dir / f"{ssp.LOOP}.ssp", stop_time=stop - h / 2, step_size=h)
     last = rows[-1]
-    return _result({a: float(last[f"scenario.ise.{a}"]) for a in AXES}, len(rows),
+    return _result({a: float(last[f"Scenario.ise.{a}"]) for a in AXES}, len(rows),
                    time.perf_counter() - t0)
 
 

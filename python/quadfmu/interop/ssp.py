@@ -5,16 +5,24 @@ run of it.
 ``target/fmu/QuadrotorLoop.ssp``, a zip archive (SSP 1.0, "System Structure and
 Parameterization") of
 
-* ``SystemStructure.ssd``: one system ``QuadrotorLoop`` with four FMU components, ``scenario``
-  (QuadrotorScenario), ``sensor`` (QuadrotorSensor), ``controller`` (QuadrotorController) and
-  ``plant`` (QuadrotorPlant); on
+* ``SystemStructure.ssd``: one system ``QuadrotorLoop`` with four FMU components, ``Scenario``
+  (QuadrotorScenario), ``Sensor`` (QuadrotorSensor), ``Controller`` (QuadrotorController) and
+  ``Plant`` (QuadrotorPlant); on
   each, one connector per connected variable (Real, Integer or Boolean: any other type is an
   error) and, on the scenario, its metric outputs; the connections; the units the connectors
   use; the default experiment (0–40 s);
 * ``resources/<model>.fmu``: the four FMUs, byte for byte as ``./build-fmu`` packaged them;
 * ``resources/QuadrotorLoop.ssv``: the parameter values, bound at the system level (names
-  ``<component>.<variable>``, SSP 1.0's hierarchical names), referenced from the .ssd:
-  :data:`SSV_PARAMETERS` at the FMUs' start values.
+  ``<component>.<variable>``, SSP 1.0's hierarchical names, e.g. ``Scenario.scenario``),
+  referenced from the .ssd: :data:`SSV_PARAMETERS` at the FMUs' start values.
+
+The components are capitalised so that no part of a bound parameter's name equals its
+component's name (:func:`check_names`): OMSimulator 3.0's Python SSP layer
+(``OMSimulatorPython/instantiated_model.py``, ``validatePath``, read at OpenModelica/OMSimulator
+b3cd458) drops every part of a parameter's name that also occurs in the component's path, so a
+component ``scenario`` made ``scenario.scenario`` the name ``scenario.``, and OMSimulator failed
+with ``Unknown signal "model.root.scenario."`` and a segmentation fault at instantiation. Its
+C++ importer (``oms_importFile``) splits the name at the first dot and takes either form.
 
 The connections are :func:`quadfmu.interop.container.links` — the same list the container FMU is built
 from: every input is fed by the one output of another FMU with the same name and type, the
@@ -72,20 +80,21 @@ NS = {
 }
 
 #: Components in document order (= fmpy's stepping order; irrelevant to a Jacobi master): the
-#: name of each (the short roles of quadfmu.interop.container) and the FMU it instantiates.
+#: name of each (the short roles of quadfmu.interop.container, capitalised: see the module
+#: docstring) and the FMU it instantiates.
 COMPONENTS: tuple[tuple[str, str], ...] = (
-    ("scenario", SCENARIO_FMU), ("sensor", SENSOR_FMU), ("controller", CONTROLLER_FMU),
-    ("plant", PLANT_FMU),
+    ("Scenario", SCENARIO_FMU), ("Sensor", SENSOR_FMU), ("Controller", CONTROLLER_FMU),
+    ("Plant", PLANT_FMU),
 )
 
 #: The parameters the .ssv binds, at the FMUs' start values: what selects the experiment (the
 #: scenario, its disturbance, the pose noise, the law) and what must agree between the FMUs (the
 #: controller's nominal mass, gravity and actuator model with the plant's vehicle and input mode).
 SSV_PARAMETERS: Mapping[str, tuple[str, ...]] = {
-    "scenario": ("scenario", "disturbance", "disturbance_gain"),
-    "sensor": SENSOR_SIGMAS[:6] + (SENSOR_SEED,),
-    "controller": ("controller", "mass", "g", "allocation"),
-    "plant": ("m", "g", "input_mode"),
+    "Scenario": ("scenario", "disturbance", "disturbance_gain"),
+    "Sensor": SENSOR_SIGMAS[:6] + (SENSOR_SEED,),
+    "Controller": ("controller", "mass", "g", "allocation"),
+    "Plant": ("m", "g", "input_mode"),
 }
 
 #: Connector types an SSP 1.0 connector of this loop may have (FMI type → ssc element).
@@ -147,13 +156,24 @@ def _descriptions(fmu_dir: Path) -> dict[str, Any]:
     return out
 
 
+def check_names(component: str, variable: str) -> None:
+    """Refuse a bound name ``<component>.<variable>`` of which a part of ``variable`` equals a part
+    of the component's path (the system's name or the component's): OMSimulator's Python SSP
+    layer would drop that part (module docstring)."""
+    clash = set(variable.split(".")) & {LOOP, component}
+    if clash:
+        raise ValueError(f"the SSP would bind {component}.{variable}, whose part "
+                         f"{sorted(clash)[0]!r} repeats its path {LOOP}.{component}: OMSimulator "
+                         f"drops such parts (rename the component)")
+
+
 def system_structure(fmu_dir: Path) -> tuple[bytes, bytes]:
     """(SystemStructure.ssd, QuadrotorLoop.ssv) of the FMUs in ``fmu_dir``."""
     mds = _descriptions(fmu_dir)
     variables = {model: {v.name: v for v in md.modelVariables} for model, md in mds.items()}
     wiring = links({model: list(vs.values()) for model, vs in variables.items()})
     name_of = {model: name for name, model in COMPONENTS}
-    if dict(COMPONENTS) != {role: ROLES[role] for role, _ in COMPONENTS}:
+    if {name.lower(): model for name, model in COMPONENTS} != dict(ROLES):
         raise RuntimeError("quadfmu.interop.ssp.COMPONENTS and quadfmu.interop.container.ROLES disagree")
 
     # Connectors of each component: its connected inputs and outputs, in value-reference order,
@@ -210,6 +230,7 @@ def system_structure(fmu_dir: Path) -> tuple[bytes, bytes]:
                 raise ValueError(f"{model} has no parameter {var_name!r} (quadfmu.interop.ssp.SSV_PARAMETERS)")
             if v.type not in CONNECTOR_TYPES:
                 raise ValueError(f"{model}.{var_name} is of type {v.type}")
+            check_names(name, var_name)
             p = _sub(params, "ssv:Parameter", name=f"{name}.{var_name}")
             attrs = {"value": _literal(v.type, v.start)}
             if v.type == "Real" and v.unit:
