@@ -23,6 +23,7 @@ for line in sys.stdin:
 }
 cargo bench --bench fmi --no-run --quiet
 cargo bench --bench instructions --no-run --quiet
+cargo bench --bench container --no-run --quiet
 BIN=$(exe fmi)
 for r in $(seq 1 "$ROUNDS"); do
     if [ -x "$BASE_BIN/fmi" ]; then
@@ -34,7 +35,7 @@ for r in $(seq 1 "$ROUNDS"); do
 done
 if command -v valgrind >/dev/null; then
     {
-        echo "{\"after\": $(bench/instructions.sh "$(exe instructions)")"
+        echo "{\"after\": $(bench/instructions.sh "$(exe instructions)" "$(exe container)")"
         [ ! -x "$BASE_BIN/instructions" ] || echo ", \"before\": $(bench/instructions.sh "$BASE_BIN/instructions")"
         echo "}"
     } > bench/results/instructions.json

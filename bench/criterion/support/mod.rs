@@ -12,7 +12,7 @@ use quadrotor_fmu::c_api::*;
 use quadrotor_fmu::fmi::model::Model;
 use quadrotor_fmu::fmi::testing::TestLogger;
 use quadrotor_fmu::fmi::types::*;
-use quadrotor_fmu::models::{Controller, Plant, Scenario};
+use quadrotor_fmu::models::{Controller, Plant, Scenario, Sensor};
 
 pub const OK: fmi2Status = fmi2Status::fmi2OK;
 
@@ -312,6 +312,80 @@ pub fn fmi_loop3(
     }
     let mut ise = [0.0; 3];
     scen.get(&v.ise, &mut ise);
+    ise
+}
+
+/// A sensor instance ready to step: `sigma` on x, y, z and on φ, θ, ψ (the training cases'
+/// pose noise), the other axes exact, the stream of `seed`.
+pub fn sensor_fmu(sigma: f64, seed: i32, logging_on: bool) -> Inst {
+    Inst::ready::<Sensor>(logging_on, |i| {
+        for axis in &POSE_AND_RATES[..6] {
+            i.set(&[vr::<Sensor>(&format!("sigma.{axis}"))], &[sigma]);
+        }
+        i.set_integer(vr::<Sensor>("seed"), seed);
+    })
+}
+
+/// Value references of the four-FMU loop of `QuadrotorLoop.fmu`.
+pub struct Loop4Vrs {
+    pub three: Loop3Vrs,
+    pub sensor_in: [u32; 12],
+    pub sensor_out: [u32; 12],
+}
+
+impl Default for Loop4Vrs {
+    fn default() -> Self {
+        Loop4Vrs {
+            three: Loop3Vrs::default(),
+            sensor_in: vrs::<Sensor, 12>(&POSE_AND_RATES),
+            sensor_out: POSE_AND_RATES.map(|a| vr::<Sensor>(&format!("measured.{a}"))),
+        }
+    }
+}
+
+/// The four FMUs of `QuadrotorLoop.fmu` (sensor, controller, scenario, plant) driven through
+/// the C API as fmucontainer's sequential runtime drives them: after initialisation every
+/// linked output is read once; then, per step and per FMU in that order, each input set in a
+/// call of its own (one value), `fmi2DoStep`, each linked output read in a call of its own.
+/// The container's traffic (98 one-value calls and 4 steps per step) without its runtime;
+/// returns the scenario's ISE.
+pub fn container_loop(fmus: &mut [Inst; 4], v: &Loop4Vrs, steps: usize, h: f64) -> [f64; 3] {
+    let [sensor, ctrl, scen, plant] = fmus;
+    let two = &v.three.two;
+    let (mut y, mut m, mut u, mut rd) = ([0.0; 12], [0.0; 12], [0.0; 8], [0.0; 10]);
+    let get = |i: &Inst, vrs: &[u32], out: &mut [f64]| {
+        for (r, o) in vrs.iter().zip(out.iter_mut()) {
+            i.get(core::slice::from_ref(r), core::slice::from_mut(o));
+        }
+    };
+    let set = |i: &Inst, vrs: &[u32], values: &[f64]| {
+        for (r, x) in vrs.iter().zip(values) {
+            i.set(core::slice::from_ref(r), core::slice::from_ref(x));
+        }
+    };
+    get(sensor, &v.sensor_out, &mut m);
+    get(ctrl, &two.ctrl_out, &mut u);
+    get(scen, &v.three.scen_out, &mut rd);
+    get(plant, &two.plant_out, &mut y);
+    for _ in 0..steps {
+        set(sensor, &v.sensor_in, &y);
+        sensor.step(h);
+        get(sensor, &v.sensor_out, &mut m);
+        set(ctrl, &two.ctrl_in[..4], &rd[..4]);
+        set(ctrl, &two.ctrl_in[4..], &m);
+        ctrl.step(h);
+        get(ctrl, &two.ctrl_out, &mut u);
+        set(scen, &v.three.scen_in[..6], &y[..6]);
+        set(scen, &v.three.scen_in[6..], &u);
+        scen.step(h);
+        get(scen, &v.three.scen_out, &mut rd);
+        set(plant, &two.plant_in[..8], &u);
+        set(plant, &two.plant_in[8..], &rd[4..]);
+        plant.step(h);
+        get(plant, &two.plant_out, &mut y);
+    }
+    let mut ise = [0.0; 3];
+    scen.get(&v.three.ise, &mut ise);
     ise
 }
 
