@@ -79,7 +79,10 @@ pub(crate) unsafe fn guard(
     status
 }
 
-/// The state-table check, the panic barrier and the state update of [`guard`].
+/// The state-table check, the panic barrier and the state update of [`guard`]. What a call
+/// that succeeds passes through is inlined into each entry point; the rest (refusals, panics,
+/// failed calls) is out of line, so that the path of `fmi2OK` stays short.
+#[inline(always)]
 fn checked(
     inst: &mut Instance,
     f: &'static Func,
@@ -87,23 +90,46 @@ fn checked(
 ) -> fmi2Status {
     inst.ctx.func = f.name;
     if !f.allowed_in(inst.ctx.state) {
-        let state = inst.ctx.state;
-        inst.ctx.report(
-            Status::Error,
-            format_args!("illegal call sequence: not allowed in state {state:?}"),
-        );
-        if state != State::Fatal {
-            inst.ctx.state = State::Error;
-        }
-        return fmi2Status::fmi2Error;
+        return refuse_sequence(inst);
     }
-    let status = match catch_unwind(AssertUnwindSafe(|| body(&mut *inst))) {
-        Ok(s) => s,
-        Err(payload) => inst.ctx.report(
-            Status::Fatal,
-            format_args!("panic in the model: {}", panic_message(&*payload)),
-        ),
-    };
+    match catch_unwind(AssertUnwindSafe(|| body(&mut *inst))) {
+        Ok(Status::Ok) => fmi2Status::fmi2OK,
+        Ok(status) => settle(inst, status),
+        Err(payload) => panicked(inst, payload),
+    }
+}
+
+/// A call the state table does not allow in the instance's state: logged, `fmi2Error`, and the
+/// instance goes to `error` (unless it is `fatal`).
+#[cold]
+#[inline(never)]
+fn refuse_sequence(inst: &mut Instance) -> fmi2Status {
+    let state = inst.ctx.state;
+    inst.ctx.report(
+        Status::Error,
+        format_args!("illegal call sequence: not allowed in state {state:?}"),
+    );
+    if state != State::Fatal {
+        inst.ctx.state = State::Error;
+    }
+    fmi2Status::fmi2Error
+}
+
+/// A panic in the body: logged, `fmi2Fatal`, and the instance goes to `fatal`.
+#[cold]
+#[inline(never)]
+fn panicked(inst: &mut Instance, payload: Box<dyn core::any::Any + Send>) -> fmi2Status {
+    let status = inst.ctx.report(
+        Status::Fatal,
+        format_args!("panic in the model: {}", panic_message(&*payload)),
+    );
+    settle(inst, status)
+}
+
+/// The state update after a body that did not return `Ok`: `fatal` after `fmi2Fatal`, `error`
+/// after `fmi2Error` (unless already `fatal`); the status as the C API's.
+#[inline(never)]
+fn settle(inst: &mut Instance, status: Status) -> fmi2Status {
     match status {
         Status::Fatal => inst.ctx.state = State::Fatal,
         Status::Error if inst.ctx.state != State::Fatal => inst.ctx.state = State::Error,
@@ -142,6 +168,8 @@ unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
     }
 }
 
+#[cold]
+#[inline(never)]
 fn null_arg(ctx: &Ctx, what: &str) -> Status {
     ctx.report(Status::Error, format_args!("argument {what} is NULL"))
 }
@@ -172,6 +200,39 @@ impl Instance {
             (None, _) => null_arg(&self.ctx, "vr[]"),
             (_, None) => null_arg(&self.ctx, "value[]"),
         }
+    }
+
+    /// `fmi2GetReal`. One value, with the outputs up to date, is the per-step path
+    /// (fmucontainer's runtime reads every output in a call of its own): one index into the
+    /// model's slots and its getter. Anything else, or a value that is not finite, takes the
+    /// general path, which refreshes the outputs, checks and reports.
+    ///
+    /// # Safety
+    /// `vr` and `out` must be NULL or valid for `n` elements.
+    #[inline(always)]
+    unsafe fn get_real(&mut self, vr: *const u32, n: usize, out: *mut f64) -> Status {
+        if n == 1 && !self.ctx.stale && !vr.is_null() && !out.is_null() {
+            // SAFETY: non-NULL and, per this function's contract, valid for one element.
+            let v = self.slave.peek_real(unsafe { *vr });
+            if v.is_finite() {
+                // SAFETY: as above.
+                unsafe { *out = v };
+                return Status::Ok;
+            }
+        }
+        // SAFETY: forwarded from this function's contract.
+        unsafe { self.get_reals(vr, n, out) }
+    }
+
+    /// The general path of `fmi2GetReal` (out of line, so that the per-step path keeps few
+    /// registers).
+    ///
+    /// # Safety
+    /// As [`Instance::get_real`].
+    #[inline(never)]
+    unsafe fn get_reals(&mut self, vr: *const u32, n: usize, out: *mut f64) -> Status {
+        // SAFETY: forwarded from this function's contract.
+        unsafe { self.get(vr, n, out, |s, x, r, o| s.get_real(x, r, o)) }
     }
 
     /// String variables do not exist: any value reference is unknown or of another type.
@@ -600,6 +661,8 @@ pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
     unsafe { guard(c, &st::RESET, Instance::reset) }
 }
 
+// Inlined into the exported symbol of `export_fmus!`: a per-step call, one jump less.
+#[inline]
 pub unsafe extern "C" fn fmi2GetReal(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
@@ -607,11 +670,7 @@ pub unsafe extern "C" fn fmi2GetReal(
     value: *mut fmi2Real,
 ) -> fmi2Status {
     // SAFETY: the master's FMI obligations on `c`, `vr` and `value`.
-    unsafe {
-        guard(c, &st::GET_REAL, |i| {
-            i.get(vr, nvr, value, |s, x, r, o| s.get_real(x, r, o))
-        })
-    }
+    unsafe { guard(c, &st::GET_REAL, |i| i.get_real(vr, nvr, value)) }
 }
 
 pub unsafe extern "C" fn fmi2GetInteger(
@@ -652,6 +711,8 @@ pub unsafe extern "C" fn fmi2GetString(
     unsafe { guard(c, &st::GET_STRING, |i| i.strings(vr, nvr, value.is_null())) }
 }
 
+// Inlined into the exported symbol of `export_fmus!`: a per-step call, one jump less.
+#[inline]
 pub unsafe extern "C" fn fmi2SetReal(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
@@ -813,6 +874,8 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     }
 }
 
+// Inlined into the exported symbol of `export_fmus!`: a per-step call, one jump less.
+#[inline]
 pub unsafe extern "C" fn fmi2DoStep(
     c: fmi2Component,
     currentCommunicationPoint: fmi2Real,

@@ -10,7 +10,7 @@ use core::fmt;
 use serde::{Deserialize, Serialize};
 
 use super::log::Logger;
-use super::model::{schema_hash, Access, Causality, Model, Variability, Variable};
+use super::model::{schema_hash, Access, Causality, Dependencies, Model, Variability, Variable};
 use super::serial::{self, SerialError};
 use super::state::{State, Status};
 use super::types::{fmi2Boolean, fmi2Integer};
@@ -68,6 +68,10 @@ pub(crate) trait Slave {
     fn setup_experiment(&mut self, start: f64);
     fn exit_initialization_mode(&mut self, ctx: &mut Ctx) -> Status;
     fn get_real(&mut self, ctx: &mut Ctx, vr: &[u32], out: &mut [f64]) -> Status;
+    /// The per-step read of one Real: what the getter of `vr` returns, NaN if `vr` is not a
+    /// Real variable. Staleness is the caller's to check; a result that is not finite sends it
+    /// to [`Slave::get_real`], which refreshes, checks and reports as for any call.
+    fn peek_real(&self, vr: u32) -> f64;
     fn get_integer(&mut self, ctx: &mut Ctx, vr: &[u32], out: &mut [fmi2Integer]) -> Status;
     fn get_boolean(&mut self, ctx: &mut Ctx, vr: &[u32], out: &mut [fmi2Boolean]) -> Status;
     fn set_real(&mut self, ctx: &mut Ctx, vr: &[u32], values: &[f64]) -> Status;
@@ -87,12 +91,68 @@ pub(crate) trait Slave {
 /// The generic glue for model `M`.
 pub(crate) struct ModelSlave<M: Model> {
     pub model: M,
+    /// `M`'s Real variables by value reference, resolved once when the instance is made: the
+    /// per-step path of `fmi2GetReal` and `fmi2SetReal` is an index into it.
+    reals: Box<[RealSlot<M>]>,
+}
+
+/// What the per-step path needs of one value reference (all `None` for a variable that is not
+/// a Real; `reals` is as long as the table).
+struct RealSlot<M: 'static> {
+    /// The getter of a Real variable.
+    get: Option<fn(&M) -> f64>,
+    /// The setter of a Real input: settable in every state, never validated.
+    input: Option<fn(&mut M, f64)>,
+    /// The input is among the declared dependencies (at communication points or in
+    /// Initialization Mode) of some output or calculated parameter, or the model has a local
+    /// variable (which declares none): setting it makes the outputs stale. An input nothing
+    /// depends on (the scenario's and the plant's: no direct feedthrough) leaves them as they
+    /// are, so they are not recomputed before the next `fmi2Get*` or step.
+    feeds: bool,
+}
+
+impl<M: Model> RealSlot<M> {
+    /// The slots of `M`'s table, in value-reference order.
+    fn table() -> Box<[RealSlot<M>]> {
+        let table = M::variables();
+        // Every name some unknown depends on, sorted, to look the inputs up in.
+        let mut known: Vec<&str> = table
+            .iter()
+            .flat_map(|v| {
+                let d = v.dependencies;
+                Dependencies::names(d.step).chain(Dependencies::names(d.init))
+            })
+            .collect();
+        known.sort_unstable();
+        known.dedup();
+        let locals = table.iter().any(|v| v.causality == Causality::Local);
+        table
+            .iter()
+            .map(|v| match v.access {
+                Access::Real { get, set } => {
+                    let input =
+                        v.causality == Causality::Input && v.variability != Variability::Constant;
+                    RealSlot {
+                        get: Some(get),
+                        input: set.filter(|_| input),
+                        feeds: input && (locals || known.binary_search(&v.name).is_ok()),
+                    }
+                }
+                _ => RealSlot {
+                    get: None,
+                    input: None,
+                    feeds: false,
+                },
+            })
+            .collect()
+    }
 }
 
 impl<M: Model> ModelSlave<M> {
     pub(crate) fn boxed() -> Box<dyn Slave> {
         Box::new(ModelSlave {
             model: M::default(),
+            reals: RealSlot::<M>::table(),
         })
     }
 }
@@ -207,6 +267,14 @@ fn lookup<M: Model>(ctx: &Ctx, vr: u32) -> Result<&'static Variable<M>, Status> 
         .ok_or_else(|| unknown::<M>(ctx, vr))
 }
 
+/// A step refused or failed: `message` logged, `fmi2Error` (out of line: the per-step path of
+/// `fmi2DoStep` keeps no formatting machinery).
+#[cold]
+#[inline(never)]
+fn step_refused(ctx: &Ctx, message: fmt::Arguments<'_>) -> Status {
+    ctx.report(Status::Error, message)
+}
+
 /// Report `vr` as unknown to `M`.
 fn unknown<M: Model>(ctx: &Ctx, vr: u32) -> Status {
     ctx.report(
@@ -264,6 +332,81 @@ impl<M: Model> ModelSlave<M> {
         Status::Ok
     }
 
+    /// [`Slave::get_real`]: with the outputs up to date (recomputed first if they are stale),
+    /// the run of values the slots take (each value reference an index into them), then the
+    /// general path from the first value they do not take (an unknown reference, another type,
+    /// a value that is not finite), which reports it as before.
+    #[inline(never)]
+    fn get_reals(&mut self, ctx: &mut Ctx, vr: &[u32], out: &mut [f64]) -> Status {
+        let n = vr.len().min(out.len());
+        if n == 0 {
+            return Status::Ok;
+        }
+        if ctx.stale {
+            let s = self.refresh_outputs(ctx);
+            if s != Status::Ok {
+                return s;
+            }
+        }
+        let mut done = 0;
+        while done < n {
+            let Some(get) = self.real_getter(vr[done]) else {
+                break;
+            };
+            let v = get(&self.model);
+            if !v.is_finite() {
+                break;
+            }
+            out[done] = v;
+            done += 1;
+        }
+        if done == n {
+            return Status::Ok;
+        }
+        self.get::<f64>(ctx, &vr[done..], &mut out[done..])
+    }
+
+    /// [`Slave::set_real`]: the run of finite Real inputs at the head of the call, each stored
+    /// through its slot (no check that cannot fail for an input: settable in every state, never
+    /// validated), marking the outputs stale if one of them feeds an output; then the general
+    /// path from the first value that is anything else, as if it had stored the run.
+    #[inline(never)]
+    fn set_reals(&mut self, ctx: &mut Ctx, vr: &[u32], values: &[f64]) -> Status {
+        let n = vr.len().min(values.len());
+        let mut done = 0;
+        while done < n && self.set_input(ctx, vr[done], values[done]) {
+            done += 1;
+        }
+        if done == n {
+            return Status::Ok;
+        }
+        self.set::<f64>(ctx, &vr[done..], &values[done..])
+    }
+
+    /// The getter of the Real variable `vr`, if it is one.
+    #[inline(always)]
+    fn real_getter(&self, vr: u32) -> Option<fn(&M) -> f64> {
+        self.reals.get(vr as usize).and_then(|s| s.get)
+    }
+
+    /// Store `v` if `vr` is a Real input and `v` is finite (marking the outputs stale first if
+    /// the input feeds one); whether it did.
+    #[inline(always)]
+    fn set_input(&mut self, ctx: &mut Ctx, vr: u32, v: f64) -> bool {
+        let Some(slot) = self.reals.get(vr as usize) else {
+            return false;
+        };
+        let Some(set) = slot.input else {
+            return false;
+        };
+        if !v.is_finite() {
+            return false;
+        }
+        ctx.stale |= slot.feeds;
+        set(&mut self.model, v);
+        true
+    }
+
     /// How a `fmi2Get*` that cannot hand out its values fails: in Initialization Mode with
     /// [`Status::Refused`] (`fmi2Error`, the instance stays there: the start values can still
     /// be corrected), elsewhere with `fmi2Error` (the instance goes to `error`).
@@ -284,6 +427,9 @@ impl<M: Model> ModelSlave<M> {
         }
     }
 
+    /// `fmi2Get<T>`, every check on every value. The Real per-step path
+    /// ([`Slave::get_real`]) hands what it does not take itself to this.
+    #[inline(never)]
     fn get<T: Scalar>(&mut self, ctx: &mut Ctx, vr: &[u32], out: &mut [T::C]) -> Status {
         if vr.is_empty() {
             return Status::Ok;
@@ -326,11 +472,14 @@ impl<M: Model> ModelSlave<M> {
     /// call's parameters were stored, derived quantities included (`fmi2Discard`). A call that
     /// fails with `fmi2Error` part-way also restores the parameters it had changed. Inputs stored
     /// by the call stay stored.
+    #[inline(never)]
     fn set<T: Scalar>(&mut self, ctx: &mut Ctx, vr: &[u32], values: &[T::C]) -> Status {
-        // The fast path, for what a master sets every step: a run of finite inputs, stored
-        // with no check that cannot fail for them (an input is settable in every state, never
-        // validated, only marks the outputs stale). The general path below takes the rest of
-        // the call from the first value that is anything else, as if it had stored the run.
+        // A run of finite inputs at the head of the call, stored with no check that cannot fail
+        // for them (an input is settable in every state, never validated, only marks the
+        // outputs stale: here any input, the conservative choice for the types without
+        // slots). The general path below takes the rest of the call from the first value that
+        // is anything else, as if it had stored the run. Reals come here only from their
+        // first value [`Slave::set_real`] did not take.
         let table = M::variables();
         let mut done = 0;
         for (&r, &c) in vr.iter().zip(values.iter()) {
@@ -497,7 +646,14 @@ impl<M: Model> Slave for ModelSlave<M> {
     }
 
     fn get_real(&mut self, ctx: &mut Ctx, vr: &[u32], out: &mut [f64]) -> Status {
-        self.get::<f64>(ctx, vr, out)
+        self.get_reals(ctx, vr, out)
+    }
+    #[inline]
+    fn peek_real(&self, vr: u32) -> f64 {
+        match self.real_getter(vr) {
+            Some(get) => get(&self.model),
+            None => f64::NAN,
+        }
     }
     fn get_integer(&mut self, ctx: &mut Ctx, vr: &[u32], out: &mut [fmi2Integer]) -> Status {
         self.get::<i32>(ctx, vr, out)
@@ -505,8 +661,16 @@ impl<M: Model> Slave for ModelSlave<M> {
     fn get_boolean(&mut self, ctx: &mut Ctx, vr: &[u32], out: &mut [fmi2Boolean]) -> Status {
         self.get::<bool>(ctx, vr, out)
     }
+    /// One finite value of a Real input (fmucontainer's runtime sets every input in a call of
+    /// its own) is the per-step path: stored through its slot. Anything else goes to the
+    /// general path ([`ModelSlave::set_reals`]).
     fn set_real(&mut self, ctx: &mut Ctx, vr: &[u32], values: &[f64]) -> Status {
-        self.set::<f64>(ctx, vr, values)
+        if let ([r], [v]) = (vr, values) {
+            if self.set_input(ctx, *r, *v) {
+                return Status::Ok;
+            }
+        }
+        self.set_reals(ctx, vr, values)
     }
     fn set_integer(&mut self, ctx: &mut Ctx, vr: &[u32], values: &[fmi2Integer]) -> Status {
         self.set::<i32>(ctx, vr, values)
@@ -523,34 +687,39 @@ impl<M: Model> Slave for ModelSlave<M> {
     }
 
     fn do_step(&mut self, ctx: &mut Ctx, t: f64, h: f64) -> Status {
-        let valid_h = h > 0.0 && h.is_finite();
+        // Positive and finite: `h·0 = ±0` exactly when `h` is finite (NaN for ±∞ and NaN, which
+        // then fail the comparison), written so that it compiles to two comparisons and not to
+        // a classification of `h`'s bits (what `h.is_finite()` here became).
+        let valid_h = h > 0.0 && h * 0.0 == 0.0;
         if !valid_h {
-            return ctx.report(
-                Status::Error,
+            return step_refused(
+                ctx,
                 format_args!("communication step size must be positive and finite, got {h}"),
             );
         }
         let tol = 1e-9 * ctx.time.abs().max(1.0);
         let in_sync = (t - ctx.time).abs() <= tol;
         if !in_sync {
-            return ctx.report(
-                Status::Error,
+            return step_refused(
+                ctx,
                 format_args!(
                     "currentCommunicationPoint {t} does not match the FMU time {}",
                     ctx.time
                 ),
             );
         }
-        let s = self.refresh_outputs(ctx);
-        if s != Status::Ok {
-            return s;
+        if ctx.stale {
+            let s = self.refresh_outputs(ctx);
+            if s != Status::Ok {
+                return s;
+            }
         }
         match self.model.do_step(t, h) {
             Ok(()) => {
                 ctx.time = t + h;
                 Status::Ok
             }
-            Err(e) => ctx.report(Status::Error, format_args!("step from t = {t} failed: {e}")),
+            Err(e) => step_refused(ctx, format_args!("step from t = {t} failed: {e}")),
         }
     }
 

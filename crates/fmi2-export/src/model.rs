@@ -208,7 +208,10 @@ pub trait Model: Default + Clone + Serialize + DeserializeOwned + 'static {
     /// Recompute outputs from the current inputs, parameters and state (direct feedthrough).
     /// The glue keeps the one staleness flag: it calls this before a `fmi2Get*` and before a
     /// `fmi2DoStep` when an input or parameter was set (or a state restored) since the outputs
-    /// were last computed, so a model never tracks staleness itself.
+    /// were last computed, so a model never tracks staleness itself. An input counts only if
+    /// some output or calculated parameter declares it among its [`Dependencies`] (or the
+    /// model has a local variable): setting an input nothing depends on does not make the
+    /// outputs stale, so what is computed here must not depend on undeclared inputs.
     fn update_outputs(&mut self) -> Result<(), ModelError>;
 
     /// Advance the model from `t` to `t + h`. Called with the outputs up to date with the
