@@ -43,6 +43,11 @@ pub struct Scenario {
     /// Outputs at `time`.
     reference: Reference,
     d: [f64; 6],
+    /// `(t, profile.reference(t))` as [`Scenario::refresh`] last computed it (`t` as bits), so
+    /// that the step from `t` samples the reference without computing it a second time. Not
+    /// part of the FMU state: a restored or deserialized instance computes it anew.
+    #[serde(skip)]
+    memo: Option<(u64, Reference)>,
 }
 
 impl Default for Scenario {
@@ -62,6 +67,7 @@ impl Default for Scenario {
             metrics: OnlineMetrics::default(),
             reference: Reference::default(),
             d: [0.0; 6],
+            memo: None,
         };
         s.refresh();
         s
@@ -72,6 +78,7 @@ impl Scenario {
     /// Reference and disturbance at `self.time`.
     fn refresh(&mut self) {
         self.reference = self.profile.reference(self.time);
+        self.memo = Some((self.time.to_bits(), self.reference));
         self.d = if self.disturbance {
             self.profile.disturbance(self.time).map(|d| self.gain * d)
         } else {
@@ -182,7 +189,12 @@ impl Model for Scenario {
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), ModelError> {
         let mut next = self.metrics;
-        let r = self.profile.reference(t);
+        // The reference at `t`: the one the outputs hold when `t` is their time (the master's
+        // `t` is the FMU's own `t + h` of the step before, bit for bit), else computed.
+        let r = match self.memo {
+            Some((bits, r)) if bits == t.to_bits() => r,
+            _ => self.profile.reference(t),
+        };
         next.sample(
             &self.windows,
             t,
