@@ -57,3 +57,21 @@ def test_the_three_fmu_loop_flies_the_same_run(quick):
     # (sampled from the same FMU), so the runs are the same to the last bit.
     routes = quick["loop"]["routes"]
     assert routes["fmpy loop: ours, 3 FMUs"]["ise"] == routes["fmpy loop: ours"]["ise"]
+
+
+def test_case_cost_runs_the_training_batch_and_repeats_it(tmp_path, fmu_dir):
+    # bench/case_cost.py (BENCHMARKS.md: what one tuning case costs) on short horizons: the seven
+    # training cases each round, and a second run of the batch (after fmi2Reset) the first's to
+    # the last bit.
+    loop = Path(fmu_dir) / "QuadrotorLoop.fmu"
+    if not loop.is_file():
+        pytest.skip(f"{loop} absent (./build-fmu)")
+    out = tmp_path / "metrics.json"
+    r = subprocess.run([sys.executable, str(ROOT / "bench" / "case_cost.py"), "--fmu", str(loop),
+                        "--rounds", "2", "--stop", "0.2", "--metrics", str(out)],
+                       capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stderr[-3000:]
+    assert r.stderr.count("ms CPU per case") == 2
+    first, second = json.loads(out.read_text())
+    assert len(first) == 7 and all(c["error"] is None and c["metrics"] for c in first.values())
+    assert second == first
