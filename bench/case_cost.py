@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """What one tuning case costs through ``QuadrotorLoop.fmu``: the protocol-2 tuner's seven
-training cases (``tune2.training_cases``, 40 s at 1 ms, the paper vehicle's nominal plant) as one
-``sweep.CaseBatch``, run ``--rounds`` times with the FMUs' defaults (a batch's first run also
-instantiates; the later ones are what a candidate costs).
+training cases (``quadfmu.tuning.protocol2.training_cases``, 40 s at 1 ms, the paper vehicle's
+nominal plant) as one ``quadfmu.tuning.sweep.CaseBatch``, run ``--rounds`` times with the FMUs'
+defaults (a batch's first run also instantiates; the later ones are what a candidate costs).
 
 Prints the CPU time per case of each round (``time.process_time``, stderr) and, with
 ``--metrics``, writes every case's metrics of every round as ``repr`` of the floats (to compare
@@ -25,9 +25,9 @@ import sys
 import time
 from pathlib import Path
 
-from quadfmu import tune2
+from quadfmu.tuning import protocol2
 from quadfmu.paths import default_fmu_dir
-from quadfmu.sweep import CaseBatch
+from quadfmu.tuning.sweep import CaseBatch
 
 #: The paper vehicle's nominal plant (``vehicles/paper.json``).
 PAPER_PLANT = {"m": 2.0, "Ix": 1.25, "Iy": 1.25, "Iz": 2.5}
@@ -40,7 +40,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--stop", type=float, default=40.0, help="horizon of every case, s")
     parser.add_argument("--metrics", type=Path, help="write every round's metrics (repr) here")
     args = parser.parse_args(argv)
-    cases = tune2.training_cases(args.stop, PAPER_PLANT, ())
+    cases = protocol2.training_cases(args.stop, PAPER_PLANT, ())
     batch = CaseBatch(args.fmu, cases)
     rounds = []
     try:
