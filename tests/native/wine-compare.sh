@@ -28,7 +28,8 @@ MODELS=(QuadrotorController QuadrotorPlant QuadrotorSensor QuadrotorScenario)
 CFLAGS=(-O1 -Wall -Wextra -Werror)
 LIMIT=(timeout 300)  # no run may hang CI (exit 124)
 
-elapsed() { awk -v a="$1" -v b="$EPOCHREALTIME" -v d="$2" 'BEGIN { printf "%.*f", d, b - a }'; }
+# shellcheck source=tests/native/compare-lib.sh
+. tests/native/compare-lib.sh
 fail() { echo "wine-test: $*" >&2; exit 1; }
 need() { command -v "$1" >/dev/null || fail "$1 not found: $2"; }
 need gcc "apt-get install gcc"
@@ -109,72 +110,23 @@ else
     fail "the exe alone failed otherwise: $(tail -1 "$OUT/run/noshim.err")"
 fi
 
-passed=0
-failed=0
-for law in $LAWS; do
-    r=$OUT/run/law$law
-    set +e
-    "${LIMIT[@]}" "$OUT/bin/fmu_smoke" "$SO_C" "$SO_P" "$STEPS" "$law" trace "$SO_S" >"$r.linux.out" 2>"$r.linux.err"
-    rc_linux=$?
-    t0=$EPOCHREALTIME
-    "${LIMIT[@]}" wine "$OUT/bin/fmu_smoke.exe" "$(winpath "$DLL_C")" "$(winpath "$DLL_P")" "$STEPS" "$law" trace \
-        "$(winpath "$DLL_S")" >"$r.win64.raw" 2>"$r.win64.err.raw"
-    rc_win=$?
-    secs=$(elapsed "$t0" 2)
-    set -e
-    tr -d '\r' <"$r.win64.raw" >"$r.win64.out"
-    tr -d '\r' <"$r.win64.err.raw" >"$r.win64.err"
-    what="law $law, $STEPS steps"
-    if [ "$rc_linux" -ne 0 ]; then
-        echo "FAILED $what: the linux64 run exited $rc_linux:"; tail -3 "$r.linux.err"; failed=$((failed + 1)); continue
-    fi
-    if [ "$rc_win" -ne 0 ]; then
-        echo "FAILED $what: the win64 run under Wine exited $rc_win:"; tail -3 "$r.win64.err"; failed=$((failed + 1)); continue
-    fi
-    rows=$(grep -c '^[0-9]' "$r.linux.out")
-    [ "$rows" -eq "$STEPS" ] || { echo "FAILED $what: $rows trace rows"; failed=$((failed + 1)); continue; }
-    if ! cmp -s "$r.linux.out" "$r.win64.out"; then
-        n=$(diff "$r.linux.out" "$r.win64.out" | grep -c '^<' || true)
-        echo "FAILED $what: $n of $((rows + 2)) lines differ; first (linux64 <, win64 >):"
-        diff "$r.linux.out" "$r.win64.out" | head -4 || true
-        failed=$((failed + 1)); continue
-    fi
-    if ! cmp -s "$r.linux.err" "$r.win64.err"; then
-        echo "FAILED $what: the logger messages differ (linux64 <, win64 >):"
-        diff "$r.linux.err" "$r.win64.err" | head -6 || true
-        failed=$((failed + 1)); continue
-    fi
-    echo "ok     $what: win64 under Wine = linux64 bit for bit ($((rows * 28)) doubles," \
-         "$(wc -l <"$r.linux.err") logger messages; Wine run ${secs} s)"
-    echo "       $(grep '^ise' "$r.linux.out")"
-    echo "       $(grep '^final' "$r.linux.out" | cut -d' ' -f1-4) ..."
-    passed=$((passed + 1))
-done
-# The random scenario's draw: 40 s of its reference per seed.
-for seed in $SEEDS; do
-    r=$OUT/run/random$seed
-    what="random scenario, seed $seed, 40000 steps"
-    set +e
-    "${LIMIT[@]}" "$OUT/bin/fmu_smoke" scenario "$SO_R" 40000 "$seed" >"$r.linux.out" 2>"$r.linux.err"
-    rc_linux=$?
-    "${LIMIT[@]}" wine "$OUT/bin/fmu_smoke.exe" scenario "$(winpath "$DLL_R")" 40000 "$seed" \
-        >"$r.win64.raw" 2>"$r.win64.err.raw"
-    rc_win=$?
-    set -e
-    tr -d '\r' <"$r.win64.raw" >"$r.win64.out"
-    if [ "$rc_linux" -ne 0 ] || [ "$rc_win" -ne 0 ]; then
-        echo "FAILED $what: exit $rc_linux (linux64), $rc_win (win64)"; tail -2 "$r.linux.err" "$r.win64.err.raw"
-        failed=$((failed + 1)); continue
-    fi
-    rows=$(grep -c '^[0-9]' "$r.linux.out")
-    if [ "$rows" -ne 40001 ] || ! cmp -s "$r.linux.out" "$r.win64.out"; then
-        echo "FAILED $what: $rows rows; first difference (linux64 <, win64 >):"
-        diff "$r.linux.out" "$r.win64.out" | head -4 || true
-        failed=$((failed + 1)); continue
-    fi
-    echo "ok     $what: win64 under Wine = linux64 bit for bit ($((rows * 4)) doubles)"
-    passed=$((passed + 1))
-done
+# Wine's console output ends lines with \r\n.
+other_loop() {
+    "${LIMIT[@]}" wine "$OUT/bin/fmu_smoke.exe" "$(winpath "$DLL_C")" "$(winpath "$DLL_P")" "$STEPS" "$1" trace \
+        "$(winpath "$DLL_S")" >"$2.raw" 2>"$3.raw"
+    local rc=$?
+    tr -d '\r' <"$2.raw" >"$2"
+    tr -d '\r' <"$3.raw" >"$3"
+    return $rc
+}
+other_scenario() {
+    "${LIMIT[@]}" wine "$OUT/bin/fmu_smoke.exe" scenario "$(winpath "$DLL_R")" 40000 "$1" >"$2.raw" 2>"$3.raw"
+    local rc=$?
+    tr -d '\r' <"$2.raw" >"$2"
+    tr -d '\r' <"$3.raw" >"$3"
+    return $rc
+}
+TAG=wine-test OTHER="win64 under Wine"
+if compare_all; then status=0; else status=1; fi
 "${LIMIT[@]}" wineserver -w
-echo "wine-test: $passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+exit $status

@@ -73,6 +73,11 @@ def _script_commands(path: Path, seen: set[Path]) -> set[str]:
     if not (first.startswith("#!") and re.search(r"\b(ba)?sh\b", first)):
         return set()  # a binary (target/…, .venv/bin/python) or another language
     text = path.read_text()
+    # A repo file it sources (`. tests/native/compare-lib.sh`) is read as part of it: its
+    # functions are the script's, its commands the script's.
+    for lib in re.findall(r"^\s*(?:\.|source)\s+([\w./-]+)\s*$", text, re.M):
+        if not lib.startswith("/") and (ROOT / lib).is_file():
+            text = (ROOT / lib).read_text() + "\n" + text
     found = set(first[2:].split()[:2]) - {"-e"}  # the interpreter: /usr/bin/env bash
     found |= commands(text)[0]
     for cmd in list(found):
@@ -277,9 +282,20 @@ def test_require_fails_when_the_package_does_not_bring_the_command(fake):
     assert "still missing after apt-get install fakepkg-a fakepkg-none: fakecmd-z\n" in r.stderr
 
 
+def test_require_takes_an_absolute_path_as_a_file_that_must_exist(fake, tmp_path):
+    """A package that brings no command (libc6-dev-arm64-cross) is named by a file of it."""
+    present = tmp_path / "crt1.o"
+    present.write_text("")  # not executable: a file, not a command
+    r, calls = fake(f"{present}=fakepkg-p sh=dash")
+    assert r.returncode == 0 and calls == [], (r.stderr, calls)
+    r, calls = fake(f"{tmp_path}/absent.o=fakepkg-n sh=dash")
+    assert r.returncode != 0 and calls[1].endswith(" --no-install-recommends fakepkg-n"), calls
+    assert f"still missing after apt-get install fakepkg-n: {tmp_path}/absent.o" in r.stderr
+
+
 def test_the_real_set_up_is_harmless_when_everything_is_there(fake):
     needs = _system_needs()
-    if any(shutil.which(c) is None for c in needs):
+    if any(not Path(c).exists() if c.startswith("/") else shutil.which(c) is None for c in needs):
         pytest.skip("some of SYSTEM_NEEDS is missing here: make system installs it")
     r, calls = fake(" ".join(f"{c}={p}" for c, p in needs.items()))
     assert r.returncode == 0 and calls == [], (r.stderr, calls)
