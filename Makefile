@@ -20,7 +20,8 @@ FUZZ_SECONDS ?= 1200
 FUZZ_SEED    ?= 1
 
 .PHONY: dist paper test setup system toolchain venv fmu embedded lint rust-test python-test xml clean \
-        docs mdbook fuzz-build fuzz-smoke fuzz memcheck wine-check wine-test bench bench-fmu pil pil-setup pil-f32
+        docs mdbook fuzz-build fuzz-smoke fuzz memcheck wine-check wine-test aarch64-check aarch64-test \
+        bench bench-fmu pil pil-setup pil-f32
 
 paper: venv
 	./build-fmu --platforms auto
@@ -33,7 +34,7 @@ dist: venv
 	./build-fmu --platforms auto
 	$(PY) scripts/build_dist.py --out dist
 
-test: setup lint rust-test embedded pil fmu memcheck wine-test fuzz-smoke python-test
+test: setup lint rust-test embedded pil fmu memcheck wine-test aarch64-test fuzz-smoke python-test
 
 setup: system toolchain venv mdbook
 
@@ -53,14 +54,21 @@ VALGRIND_NEEDS := valgrind=valgrind
 WINE_NEEDS := wine=wine wineserver=wine wineboot=wine /usr/lib/wine/wine64=wine64
 # make pil: the emulated Cortex-M4F board (QEMU's mps2-an386).
 QEMU_NEEDS := qemu-system-arm=qemu-system-arm
-SYSTEM_NEEDS := $(MINGW_NEEDS) $(VALGRIND_NEEDS) $(WINE_NEEDS) $(QEMU_NEEDS)
+# make aarch64-test: Debian's cross toolchain for aarch64 Linux (its C library's development files
+# come as a Recommends, so named by a file of theirs) and qemu-user for the aarch64 host.
+AARCH64_NEEDS := aarch64-linux-gnu-gcc=gcc-aarch64-linux-gnu aarch64-linux-gnu-nm=binutils-aarch64-linux-gnu \
+                 aarch64-linux-gnu-readelf=binutils-aarch64-linux-gnu \
+                 /usr/aarch64-linux-gnu/lib/crt1.o=libc6-dev-arm64-cross qemu-aarch64-static=qemu-user-static
+SYSTEM_NEEDS := $(MINGW_NEEDS) $(VALGRIND_NEEDS) $(WINE_NEEDS) $(QEMU_NEEDS) $(AARCH64_NEEDS)
 
-# `require NEEDS` (COMMAND=PACKAGE words): does nothing when every command is there. Else, as
+# `require NEEDS` (COMMAND=PACKAGE words; a COMMAND that is an absolute path is a file that must
+# exist): does nothing when every command is there. Else, as
 # root with apt-get, installs the packages of the missing commands, all at once (one apt-get
 # update, one apt-get install, without recommends; waiting for another apt's lock), then looks
 # for the commands again; otherwise fails, naming the commands and what to install.
 define require
-	@missing() { for n in $(1); do command -v "$${n%%=*}" >/dev/null || echo "$$n"; done; }; \
+	@missing() { for n in $(1); do c="$${n%%=*}"; \
+	  case "$$c" in /*) [ -e "$$c" ] ;; *) command -v "$$c" >/dev/null ;; esac || echo "$$n"; done; }; \
 	cmds() { missing | sed 's/=.*//' | paste -sd' '; }; \
 	[ -n "$$(missing)" ] || exit 0; \
 	cmds=$$(cmds); pkgs=$$(missing | sed 's/^[^=]*=//' | sort -u | paste -sd' '); \
@@ -81,7 +89,7 @@ system:
 	$(call require,$(SYSTEM_NEEDS))
 
 toolchain:
-	rustup target add $(EMBEDDED_TARGET) x86_64-pc-windows-gnu
+	rustup target add $(EMBEDDED_TARGET) x86_64-pc-windows-gnu aarch64-unknown-linux-gnu
 
 venv: $(VENV)/.installed
 
@@ -191,6 +199,17 @@ wine-check:
 
 wine-test: wine-check fmu
 	tests/native/wine-compare.sh
+
+# The book's "The aarch64 library" (docs/book/src/aarch64.md): the library built for aarch64 Linux, run under
+# qemu-user by the C host built for aarch64, against the packaged linux64 binaries bit for bit
+# (tests/native/aarch64-compare.sh). aarch64-check: the cross toolchain and qemu-user-static, by
+# the same rule as make test's set-up; the rustup target.
+aarch64-check:
+	$(call require,$(AARCH64_NEEDS))
+	rustup target add aarch64-unknown-linux-gnu
+
+aarch64-test: aarch64-check fmu
+	tests/native/aarch64-compare.sh
 
 # BENCHMARKS.md: native (criterion, BENCH_ROUNDS rounds) and Python benchmarks (interleaved),
 # instruction counts (callgrind), profiles, then bench/results/*.json, bench/results/summary.md
