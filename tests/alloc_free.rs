@@ -240,3 +240,63 @@ fn closed_loops_through_the_c_api_allocate_nothing() {
     });
     assert_eq!(n, 0, "three-FMU loop: {n} allocations");
 }
+
+#[test]
+fn fmi3_controller_steps_allocate_nothing() {
+    use quadrotor_fmu::c_api3::*;
+    use quadrotor_fmu::fmi::types3::fmi3Status::fmi3OK;
+    let token = std::ffi::CString::new(Controller::GUID).expect("no NUL");
+    let null = core::ptr::null_mut();
+    // SAFETY: valid strings, no callbacks (FMI 3.0 allows a NULL logMessage), no arrays.
+    let c = unsafe {
+        fmi3InstantiateCoSimulation(
+            c"c3".as_ptr(),
+            token.as_ptr(),
+            core::ptr::null(),
+            0,
+            0,
+            0,
+            0,
+            core::ptr::null(),
+            0,
+            null,
+            None,
+            None,
+        )
+    };
+    assert!(!c.is_null());
+    let vin = vrs::<Controller, 16>(&CONTROLLER_INPUTS);
+    let outputs = real_outputs::<Controller>();
+    let (mut v, mut out) = (vec![0.0; vin.len()], vec![0.0; outputs.len()]);
+    let (mut e, mut term, mut early, mut last) = (false, false, false, 0.0);
+    // SAFETY: `c` is live; every array is as long as its count; the out-pointers are valid.
+    let mut step = |k: usize| unsafe {
+        controller_inputs(k, &mut v);
+        assert_eq!(
+            fmi3SetFloat64(c, vin.as_ptr(), vin.len(), v.as_ptr(), v.len()),
+            fmi3OK
+        );
+        let n = outputs.len();
+        assert_eq!(
+            fmi3GetFloat64(c, outputs.as_ptr(), n, out.as_mut_ptr(), n),
+            fmi3OK
+        );
+        let t = (k - 1) as f64 * H;
+        let s = fmi3DoStep(c, t, H, 0, &mut e, &mut term, &mut early, &mut last);
+        assert_eq!(s, fmi3OK);
+        // One value at a time, as fmucontainer-like masters read: the per-step path.
+        for vr in &outputs {
+            assert_eq!(fmi3GetFloat64(c, vr, 1, out.as_mut_ptr(), 1), fmi3OK);
+        }
+    };
+    // SAFETY: `c` is live and in Instantiated, then Initialization Mode.
+    unsafe {
+        assert_eq!(fmi3EnterInitializationMode(c, 0, 0.0, 0.0, 0, 0.0), fmi3OK);
+        assert_eq!(fmi3ExitInitializationMode(c), fmi3OK);
+    }
+    step(1);
+    let n = allocations(|| (2..STEPS).for_each(&mut step));
+    assert_eq!(n, 0, "FMI 3.0 controller: {n} allocations");
+    // SAFETY: `c` is live and not used afterwards.
+    unsafe { fmi3FreeInstance(c) };
+}

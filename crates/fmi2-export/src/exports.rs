@@ -142,7 +142,7 @@ fn settle(inst: &mut Instance, status: Status) -> fmi2Status {
 ///
 /// # Safety
 /// If non-NULL, `p` must point to `n` valid, initialised `T` that outlive `'a`.
-unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
+pub(crate) unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
     if n == 0 {
         Some(&[])
     } else if p.is_null() {
@@ -157,7 +157,7 @@ unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
 ///
 /// # Safety
 /// If non-NULL, `p` must point to `n` writable `T`, not aliased, that outlive `'a`.
-unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
+pub(crate) unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
     if n == 0 {
         Some(&mut [])
     } else if p.is_null() {
@@ -170,7 +170,7 @@ unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
 
 #[cold]
 #[inline(never)]
-fn null_arg(ctx: &Ctx, what: &str) -> Status {
+pub(crate) fn null_arg(ctx: &Ctx, what: &str) -> Status {
     ctx.report(Status::Error, format_args!("argument {what} is NULL"))
 }
 
@@ -180,7 +180,13 @@ type SetFn<T> = fn(&mut dyn Slave, &mut Ctx, &[u32], &[T]) -> Status;
 impl Instance {
     /// # Safety
     /// `vr` and `out` must be NULL or valid for `n` elements.
-    unsafe fn get<T>(&mut self, vr: *const u32, n: usize, out: *mut T, g: GetFn<T>) -> Status {
+    pub(crate) unsafe fn get<T>(
+        &mut self,
+        vr: *const u32,
+        n: usize,
+        out: *mut T,
+        g: GetFn<T>,
+    ) -> Status {
         // SAFETY: forwarded from this function's contract.
         let (vr, out) = unsafe { (slice(vr, n), slice_mut(out, n)) };
         match (vr, out) {
@@ -192,7 +198,13 @@ impl Instance {
 
     /// # Safety
     /// `vr` and `values` must be NULL or valid for `n` elements.
-    unsafe fn set<T>(&mut self, vr: *const u32, n: usize, values: *const T, s: SetFn<T>) -> Status {
+    pub(crate) unsafe fn set<T>(
+        &mut self,
+        vr: *const u32,
+        n: usize,
+        values: *const T,
+        s: SetFn<T>,
+    ) -> Status {
         // SAFETY: forwarded from this function's contract.
         let (vr, values) = unsafe { (slice(vr, n), slice(values, n)) };
         match (vr, values) {
@@ -210,7 +222,7 @@ impl Instance {
     /// # Safety
     /// `vr` and `out` must be NULL or valid for `n` elements.
     #[inline(always)]
-    unsafe fn get_real(&mut self, vr: *const u32, n: usize, out: *mut f64) -> Status {
+    pub(crate) unsafe fn get_real(&mut self, vr: *const u32, n: usize, out: *mut f64) -> Status {
         if n == 1 && !self.ctx.stale && !vr.is_null() && !out.is_null() {
             // SAFETY: non-NULL and, per this function's contract, valid for one element.
             let v = self.slave.peek_real(unsafe { *vr });
@@ -230,28 +242,35 @@ impl Instance {
     /// # Safety
     /// As [`Instance::get_real`].
     #[inline(never)]
-    unsafe fn get_reals(&mut self, vr: *const u32, n: usize, out: *mut f64) -> Status {
+    pub(crate) unsafe fn get_reals(&mut self, vr: *const u32, n: usize, out: *mut f64) -> Status {
         // SAFETY: forwarded from this function's contract.
         unsafe { self.get(vr, n, out, |s, x, r, o| s.get_real(x, r, o)) }
     }
 
-    /// String variables do not exist: any value reference is unknown or of another type.
+    /// Variables of type `ty` do not exist (String; FMI 3.0's Float32, Int8, …): any value
+    /// reference is unknown or of another type.
     ///
     /// # Safety
     /// `vr` must be NULL or valid for `n` elements.
-    unsafe fn strings(&mut self, vr: *const u32, n: usize, values_null: bool) -> Status {
+    pub(crate) unsafe fn refuse_values(
+        &mut self,
+        vr: *const u32,
+        n: usize,
+        values_null: bool,
+        ty: &str,
+    ) -> Status {
         // SAFETY: forwarded from this function's contract.
         match unsafe { slice(vr, n) } {
             None => null_arg(&self.ctx, "vr[]"),
             Some(_) if values_null && n > 0 => null_arg(&self.ctx, "value[]"),
             Some([]) => Status::Ok,
-            Some([first, ..]) => self.slave.refuse_string(&self.ctx, *first),
+            Some([first, ..]) => self.slave.refuse_type(&self.ctx, *first, ty),
         }
     }
 
     /// # Safety
     /// `categories` must be NULL or valid for `n` NUL-terminated strings.
-    unsafe fn set_debug_logging(
+    pub(crate) unsafe fn set_debug_logging(
         &mut self,
         on: fmi2Boolean,
         n: usize,
@@ -272,7 +291,7 @@ impl Instance {
         }
     }
 
-    fn setup_experiment(&mut self, start: f64) -> Status {
+    pub(crate) fn setup_experiment(&mut self, start: f64) -> Status {
         if !start.is_finite() {
             return self.ctx.report(
                 Status::Error,
@@ -284,12 +303,12 @@ impl Instance {
         Status::Ok
     }
 
-    fn enter_initialization_mode(&mut self) -> Status {
+    pub(crate) fn enter_initialization_mode(&mut self) -> Status {
         self.ctx.state = State::InitializationMode;
         Status::Ok
     }
 
-    fn exit_initialization_mode(&mut self) -> Status {
+    pub(crate) fn exit_initialization_mode(&mut self) -> Status {
         let s = self.slave.exit_initialization_mode(&mut self.ctx);
         if s <= Status::Warning {
             self.ctx.state = State::StepComplete;
@@ -297,12 +316,12 @@ impl Instance {
         s
     }
 
-    fn terminate(&mut self) -> Status {
+    pub(crate) fn terminate(&mut self) -> Status {
         self.ctx.state = State::Terminated;
         Status::Ok
     }
 
-    fn reset(&mut self) -> Status {
+    pub(crate) fn reset(&mut self) -> Status {
         self.slave.reset();
         self.ctx.time = 0.0;
         self.ctx.stale = true;
@@ -313,7 +332,7 @@ impl Instance {
 
     /// # Safety
     /// `slot` must be NULL or valid for reads and writes; `*slot` NULL or a live FMU state.
-    unsafe fn get_fmu_state(&mut self, slot: *mut fmi2FMUstate) -> Status {
+    pub(crate) unsafe fn get_fmu_state(&mut self, slot: *mut fmi2FMUstate) -> Status {
         if slot.is_null() {
             return null_arg(&self.ctx, "FMUstate");
         }
@@ -334,7 +353,7 @@ impl Instance {
 
     /// # Safety
     /// `state` must be NULL or a live FMU state.
-    unsafe fn set_fmu_state(&mut self, state: fmi2FMUstate) -> Status {
+    pub(crate) unsafe fn set_fmu_state(&mut self, state: fmi2FMUstate) -> Status {
         // SAFETY: per this function's contract a non-NULL `state` is a live `FmuState`.
         match unsafe { state.cast::<FmuState>().as_ref() } {
             Some(s) => self.slave.restore(&mut self.ctx, s),
@@ -344,7 +363,7 @@ impl Instance {
 
     /// # Safety
     /// `slot` must be NULL or valid; `*slot` NULL or a live FMU state.
-    unsafe fn free_fmu_state(&mut self, slot: *mut fmi2FMUstate) -> Status {
+    pub(crate) unsafe fn free_fmu_state(&mut self, slot: *mut fmi2FMUstate) -> Status {
         if slot.is_null() {
             return Status::Ok;
         }
@@ -372,7 +391,11 @@ impl Instance {
 
     /// # Safety
     /// As [`Instance::serialized`]; `size` NULL or writable.
-    unsafe fn serialized_size(&mut self, state: fmi2FMUstate, size: *mut usize) -> Status {
+    pub(crate) unsafe fn serialized_size(
+        &mut self,
+        state: fmi2FMUstate,
+        size: *mut usize,
+    ) -> Status {
         if size.is_null() {
             return null_arg(&self.ctx, "size");
         }
@@ -389,7 +412,12 @@ impl Instance {
 
     /// # Safety
     /// As [`Instance::serialized`]; `buf` NULL or writable for `size` bytes.
-    unsafe fn serialize(&mut self, state: fmi2FMUstate, buf: *mut fmi2Byte, size: usize) -> Status {
+    pub(crate) unsafe fn serialize(
+        &mut self,
+        state: fmi2FMUstate,
+        buf: *mut fmi2Byte,
+        size: usize,
+    ) -> Status {
         // SAFETY: forwarded from this function's contract.
         let bytes = match unsafe { self.serialized(state) } {
             Ok(b) => b,
@@ -413,7 +441,7 @@ impl Instance {
 
     /// # Safety
     /// `buf` NULL or readable for `size` bytes; `slot` NULL or valid, `*slot` NULL or live.
-    unsafe fn deserialize(
+    pub(crate) unsafe fn deserialize(
         &mut self,
         buf: *const fmi2Byte,
         size: usize,
@@ -441,7 +469,7 @@ impl Instance {
         Status::Ok
     }
 
-    fn unsupported(&self, what: &str) -> Status {
+    pub(crate) fn unsupported(&self, what: &str) -> Status {
         self.ctx
             .report(Status::Error, format_args!("not supported: {what}"))
     }
@@ -486,34 +514,70 @@ unsafe fn instantiate(
     let Some(callbacks) = (unsafe { functions.as_ref() }) else {
         return core::ptr::null_mut();
     };
-    let name_c = if name.is_null() {
-        c""
-    } else {
-        // SAFETY: non-NULL and NUL-terminated per this function's contract.
-        unsafe { CStr::from_ptr(name) }
-    };
+    // SAFETY: per this function's contract `name` is NULL or NUL-terminated.
+    let name_c = unsafe { c_str_or_empty(name) };
     let Some(logger) = Logger::new(callbacks, name_c, logging_on != fmi2False) else {
         return core::ptr::null_mut();
     };
+    let supported = |logger: &Logger| {
+        if fmu_type == fmi2CoSimulation {
+            return true;
+        }
+        logger.log(
+            Status::Error,
+            F,
+            format_args!("fmuType {fmu_type} is not supported (co-simulation only)"),
+        );
+        false
+    };
+    // SAFETY: forwarded from this function's contract.
+    unsafe { create(models, F, logger, name_c, guid, "fmuGUID", supported) }
+}
+
+/// The C string at `p`, or `""` for NULL.
+///
+/// # Safety
+/// `p` must be NULL or NUL-terminated and outlive `'a`.
+pub(crate) unsafe fn c_str_or_empty<'a>(p: *const c_char) -> &'a CStr {
+    if p.is_null() {
+        c""
+    } else {
+        // SAFETY: non-NULL and NUL-terminated per this function's contract.
+        unsafe { CStr::from_ptr(p) }
+    }
+}
+
+/// What both FMI versions' instantiation share, once the logger is made: the instance name and
+/// the GUID (FMI 3.0's instantiation token: the same string) checked, `supported` asked about
+/// the rest of the arguments (it logs why not), the model found by GUID, the instance made.
+/// Never panics across the boundary; NULL on any failure. `f` names the function in messages,
+/// `token` the GUID's argument.
+///
+/// # Safety
+/// `guid` must be NULL or NUL-terminated.
+pub(crate) unsafe fn create(
+    models: &'static [ModelEntry],
+    f: &'static str,
+    logger: Logger,
+    name: &CStr,
+    guid: *const c_char,
+    token: &str,
+    supported: impl FnOnce(&Logger) -> bool,
+) -> *mut core::ffi::c_void {
     let result = catch_unwind(AssertUnwindSafe(|| {
-        if name.is_null() || name_c.is_empty() {
+        if name.is_empty() {
             logger.log(
                 Status::Error,
-                F,
+                f,
                 format_args!("instanceName must be a non-empty string"),
             );
             return None;
         }
-        if fmu_type != fmi2CoSimulation {
-            logger.log(
-                Status::Error,
-                F,
-                format_args!("fmuType {fmu_type} is not supported (co-simulation only)"),
-            );
+        if !supported(&logger) {
             return None;
         }
         if guid.is_null() {
-            logger.log(Status::Error, F, format_args!("fmuGUID is NULL"));
+            logger.log(Status::Error, f, format_args!("{token} is NULL"));
             return None;
         }
         // SAFETY: non-NULL and NUL-terminated per this function's contract.
@@ -521,7 +585,7 @@ unsafe fn instantiate(
         let Some(entry) = registry::find_by_guid(models, guid.to_bytes()) else {
             logger.log(
                 Status::Error,
-                F,
+                f,
                 format_args!(
                     "no model with GUID {:?} in this binary",
                     guid.to_string_lossy()
@@ -536,7 +600,7 @@ unsafe fn instantiate(
             let ctx = Ctx::new(logger);
             ctx.logger.log(
                 Status::Ok,
-                F,
+                f,
                 format_args!("instantiated model {}", entry.model_identifier),
             );
             let comp = Component {
@@ -549,7 +613,7 @@ unsafe fn instantiate(
         Err(payload) => {
             logger.log(
                 Status::Fatal,
-                F,
+                f,
                 format_args!("panic: {}", panic_message(&*payload)),
             );
             core::ptr::null_mut()
@@ -607,11 +671,21 @@ pub unsafe fn instantiate_from(
 }
 
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+    // SAFETY: the master's FMI obligations on `c`.
+    unsafe { free_instance(c, &st::FREE_INSTANCE) }
+}
+
+/// `fmi2FreeInstance` and `fmi3FreeInstance` (`f`): the instance released when the state table
+/// allows it.
+///
+/// # Safety
+/// `c` must be NULL or a live instance, not used by the caller afterwards.
+pub(crate) unsafe fn free_instance(c: *mut core::ffi::c_void, f: &'static Func) {
     // SAFETY: `c` is NULL or a live instance. When the guard lets the call through, the Box made
-    // by fmi2Instantiate is dropped after the guard's borrow has ended; the master does not use
+    // at instantiation is dropped after the guard's borrow has ended; the master does not use
     // `c` afterwards.
     unsafe {
-        if guard(c, &st::FREE_INSTANCE, |_| Status::Ok) == fmi2Status::fmi2OK {
+        if guard(c, f, |_| Status::Ok) == fmi2Status::fmi2OK {
             drop(Box::from_raw(c.cast::<Component>()));
         }
     }
@@ -708,7 +782,11 @@ pub unsafe extern "C" fn fmi2GetString(
     value: *mut fmi2String,
 ) -> fmi2Status {
     // SAFETY: the master's FMI obligations on `c` and `vr`; `value` is only checked for NULL.
-    unsafe { guard(c, &st::GET_STRING, |i| i.strings(vr, nvr, value.is_null())) }
+    unsafe {
+        guard(c, &st::GET_STRING, |i| {
+            i.refuse_values(vr, nvr, value.is_null(), "String")
+        })
+    }
 }
 
 // Inlined into the exported symbol of `export_fmus!`: a per-step call, one jump less.
@@ -762,7 +840,11 @@ pub unsafe extern "C" fn fmi2SetString(
     value: *const fmi2String,
 ) -> fmi2Status {
     // SAFETY: the master's FMI obligations on `c` and `vr`; `value` is only checked for NULL.
-    unsafe { guard(c, &st::SET_STRING, |i| i.strings(vr, nvr, value.is_null())) }
+    unsafe {
+        guard(c, &st::SET_STRING, |i| {
+            i.refuse_values(vr, nvr, value.is_null(), "String")
+        })
+    }
 }
 
 pub unsafe extern "C" fn fmi2GetFMUstate(

@@ -77,8 +77,12 @@ pub(crate) trait Slave {
     fn set_real(&mut self, ctx: &mut Ctx, vr: &[u32], values: &[f64]) -> Status;
     fn set_integer(&mut self, ctx: &mut Ctx, vr: &[u32], values: &[fmi2Integer]) -> Status;
     fn set_boolean(&mut self, ctx: &mut Ctx, vr: &[u32], values: &[fmi2Boolean]) -> Status;
-    /// Refuse a String access to `vr` (the models have no String variables).
-    fn refuse_string(&self, ctx: &Ctx, vr: u32) -> Status;
+    /// Refuse an access to `vr` as a variable of type `expected`, a type no model has (String;
+    /// FMI 3.0's Float32, Int8, …, Binary).
+    fn refuse_type(&self, ctx: &Ctx, vr: u32, expected: &str) -> Status;
+    /// How many variables the table declares: value references `0..n`. FMI 3.0's independent
+    /// variable `time` is value reference `n`.
+    fn variable_count(&self) -> u32;
     fn do_step(&mut self, ctx: &mut Ctx, t: f64, h: f64) -> Status;
     fn snapshot(&self, ctx: &Ctx) -> Box<dyn Any>;
     /// Overwrite `slot` with a snapshot, reusing its allocation when it holds this model's type.
@@ -679,11 +683,16 @@ impl<M: Model> Slave for ModelSlave<M> {
         self.set::<bool>(ctx, vr, values)
     }
 
-    fn refuse_string(&self, ctx: &Ctx, vr: u32) -> Status {
+    fn refuse_type(&self, ctx: &Ctx, vr: u32, expected: &str) -> Status {
         match lookup::<M>(ctx, vr) {
-            Ok(var) => mismatch(ctx, var, "String"),
+            Ok(var) => mismatch(ctx, var, expected),
             Err(s) => s,
         }
+    }
+
+    fn variable_count(&self) -> u32 {
+        // The slots are as long as the table, whose length the registry bounds far below 2^32.
+        self.reals.len() as u32
     }
 
     fn do_step(&mut self, ctx: &mut Ctx, t: f64, h: f64) -> Status {

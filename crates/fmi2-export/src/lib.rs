@@ -78,6 +78,7 @@
 pub mod doc;
 pub mod entry;
 pub mod exports;
+pub mod exports3;
 pub(crate) mod instance;
 pub mod log;
 pub mod model;
@@ -93,6 +94,7 @@ pub mod test_models;
 #[cfg(feature = "test-models")]
 pub mod testing;
 pub mod types;
+pub mod types3;
 #[cfg(feature = "tools")]
 pub mod units;
 #[cfg(feature = "tools")]

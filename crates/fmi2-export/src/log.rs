@@ -1,8 +1,10 @@
-//! Logging through the master's `fmi2CallbackLogger`, filtered by `fmi2SetDebugLogging`.
+//! Logging through the master's `fmi2CallbackLogger` or `fmi3LogMessageCallback`, filtered by
+//! `fmi2SetDebugLogging` / `fmi3SetDebugLogging`.
 //!
-//! The message is always passed as the argument of the format `"%s"`, never as the format
-//! itself. Errors and fatal errors are always reported; discards whenever logging is on; the
-//! other categories only when logging is on and the category is enabled.
+//! FMI 2.0's message is always passed as the argument of the format `"%s"`, never as the format
+//! itself (FMI 3.0's callback takes the message, not a format). Errors and fatal errors are
+//! always reported; discards whenever logging is on; the other categories only when logging is
+//! on and the category is enabled.
 
 use core::ffi::{c_void, CStr};
 use core::fmt;
@@ -11,6 +13,7 @@ use std::io::Write as _;
 
 use super::state::Status;
 use super::types::{fmi2CallbackFunctions, fmi2ComponentEnvironment, fmi2Status};
+use super::types3::{fmi3InstanceEnvironment, fmi3LogMessageCallback, fmi3Status};
 
 /// A log category declared in `modelDescription.xml`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -82,36 +85,68 @@ pub const LOG_CATEGORIES: &[(&str, &str, u8)] = &[
 
 const ALL: u8 = 0x1f;
 
+/// FMI 2.0's `fmi2CallbackLogger` (variadic: called with the format `"%s"`).
+type Fmi2Callback = unsafe extern "C" fn(
+    fmi2ComponentEnvironment,
+    *const core::ffi::c_char,
+    fmi2Status,
+    *const core::ffi::c_char,
+    *const core::ffi::c_char,
+    ...
+);
+
+/// FMI 3.0's `fmi3LogMessageCallback` (the finished message; no instance name).
+type Fmi3Callback = unsafe extern "C" fn(
+    fmi3InstanceEnvironment,
+    fmi3Status,
+    *const core::ffi::c_char,
+    *const core::ffi::c_char,
+);
+
+/// Where the messages go: the master's callback of one FMI version, or nowhere (FMI 3.0 allows
+/// a NULL `logMessage`).
+enum Sink {
+    Fmi2(Fmi2Callback, CString),
+    Fmi3(Fmi3Callback),
+    None,
+}
+
 /// The instance's logger: callback, environment, instance name and filter.
 pub(crate) struct Logger {
-    callback: unsafe extern "C" fn(
-        fmi2ComponentEnvironment,
-        *const core::ffi::c_char,
-        fmi2Status,
-        *const core::ffi::c_char,
-        *const core::ffi::c_char,
-        ...
-    ),
+    sink: Sink,
     env: *mut c_void,
-    instance_name: CString,
     logging_on: bool,
     enabled: u8,
 }
 
 impl Logger {
-    /// A logger from the master's callbacks; `None` if there is no logger callback.
+    /// A logger from the master's FMI 2.0 callbacks; `None` if there is no logger callback.
     pub(crate) fn new(
         callbacks: &fmi2CallbackFunctions,
         instance_name: &CStr,
         logging_on: bool,
     ) -> Option<Self> {
         Some(Logger {
-            callback: callbacks.logger?,
+            sink: Sink::Fmi2(callbacks.logger?, instance_name.to_owned()),
             env: callbacks.componentEnvironment,
-            instance_name: instance_name.to_owned(),
             logging_on,
             enabled: ALL,
         })
+    }
+
+    /// A logger from FMI 3.0's `logMessage` and `instanceEnvironment`; a NULL `logMessage`
+    /// logs nothing.
+    pub(crate) fn new3(
+        log_message: fmi3LogMessageCallback,
+        env: fmi3InstanceEnvironment,
+        logging_on: bool,
+    ) -> Self {
+        Logger {
+            sink: log_message.map_or(Sink::None, Sink::Fmi3),
+            env,
+            logging_on,
+            enabled: ALL,
+        }
     }
 
     /// `fmi2SetDebugLogging`: `categories` empty means all; unknown names are returned as `Err`.
@@ -146,7 +181,7 @@ impl Logger {
     /// Log `func: message` with `status`, if the filter lets it through.
     pub(crate) fn log(&self, status: Status, func: &str, message: fmt::Arguments<'_>) {
         let category = Category::of(status);
-        if !self.is_enabled(category) {
+        if matches!(self.sink, Sink::None) || !self.is_enabled(category) {
             return;
         }
         let mut buf = Vec::with_capacity(128);
@@ -158,18 +193,28 @@ impl Logger {
             }
         }
         buf.push(0);
-        // SAFETY: the callback comes from the master's fmi2CallbackFunctions and is called with
-        // the C signature of fmi2CallbackLogger; every string is NUL-terminated and outlives the
-        // call; the format "%s" consumes exactly the one `char*` argument passed.
-        unsafe {
-            (self.callback)(
-                self.env,
-                self.instance_name.as_ptr(),
-                status.into(),
-                category.c_name().as_ptr(),
-                c"%s".as_ptr(),
-                buf.as_ptr().cast::<core::ffi::c_char>(),
-            );
+        let text = buf.as_ptr().cast::<core::ffi::c_char>();
+        match &self.sink {
+            // SAFETY: the callback comes from the master's fmi2CallbackFunctions and is called
+            // with the C signature of fmi2CallbackLogger; every string is NUL-terminated and
+            // outlives the call; the format "%s" consumes exactly the one `char*` passed.
+            Sink::Fmi2(callback, name) => unsafe {
+                callback(
+                    self.env,
+                    name.as_ptr(),
+                    status.into(),
+                    category.c_name().as_ptr(),
+                    c"%s".as_ptr(),
+                    text,
+                );
+            },
+            // SAFETY: the callback is the master's fmi3LogMessageCallback, called with its C
+            // signature; both strings are NUL-terminated and outlive the call. FMI 3.0 passes the
+            // message itself, never a format.
+            Sink::Fmi3(callback) => unsafe {
+                callback(self.env, status.into(), category.c_name().as_ptr(), text);
+            },
+            Sink::None => {}
         }
     }
 }

@@ -151,6 +151,98 @@ funcs! {
     GET_STRING_STATUS = "fmi2GetStringStatus": STATUS_LIKE;
 }
 
+/// The FMI 3.0 co-simulation functions (section 4.2 of FMI 3.0.2), on the same states: FMI 3.0's
+/// Step Mode is [`State::StepComplete`]; an instance made with `eventModeUsed = false` (the
+/// only kind the glue makes: `hasEventMode="false"`) never enters Event, Configuration or
+/// Reconfiguration Mode, so the functions of those modes, of Model Exchange, of Scheduled
+/// Execution and of clocks are allowed in no state (mask 0).
+pub mod fmi3 {
+    use super::*;
+
+    const STEP: u16 = STEP_COMPLETE;
+    const GET_LIKE3: u16 = INIT | STEP | TERMINATED | ERROR;
+    const SET_LIKE3: u16 = INSTANTIATED | INIT | STEP;
+    const FREE_LIKE3: u16 = INSTANTIATED | INIT | STEP | TERMINATED | ERROR;
+    const NEVER: u16 = 0;
+
+    funcs! {
+        SET_DEBUG_LOGGING = "fmi3SetDebugLogging": ANY_BUT_FATAL;
+        // As fmi2FreeInstance: also in `fatal`, the only way out of it.
+        FREE_INSTANCE = "fmi3FreeInstance": FREE_LIKE3 | State::Fatal.bit();
+        ENTER_INITIALIZATION_MODE = "fmi3EnterInitializationMode": INSTANTIATED;
+        EXIT_INITIALIZATION_MODE = "fmi3ExitInitializationMode": INIT;
+        ENTER_EVENT_MODE = "fmi3EnterEventMode": NEVER;
+        TERMINATE = "fmi3Terminate": STEP;
+        RESET = "fmi3Reset": FREE_LIKE3;
+        GET_FLOAT64 = "fmi3GetFloat64": GET_LIKE3;
+        GET_INT32 = "fmi3GetInt32": GET_LIKE3;
+        GET_BOOLEAN = "fmi3GetBoolean": GET_LIKE3;
+        // The types no model of the glue has: any value reference is refused.
+        GET_FLOAT32 = "fmi3GetFloat32": GET_LIKE3;
+        GET_INT8 = "fmi3GetInt8": GET_LIKE3;
+        GET_UINT8 = "fmi3GetUInt8": GET_LIKE3;
+        GET_INT16 = "fmi3GetInt16": GET_LIKE3;
+        GET_UINT16 = "fmi3GetUInt16": GET_LIKE3;
+        GET_UINT32 = "fmi3GetUInt32": GET_LIKE3;
+        GET_INT64 = "fmi3GetInt64": GET_LIKE3;
+        GET_UINT64 = "fmi3GetUInt64": GET_LIKE3;
+        GET_STRING = "fmi3GetString": GET_LIKE3;
+        GET_BINARY = "fmi3GetBinary": GET_LIKE3;
+        SET_FLOAT64 = "fmi3SetFloat64": SET_LIKE3;
+        SET_INT32 = "fmi3SetInt32": SET_LIKE3;
+        SET_BOOLEAN = "fmi3SetBoolean": SET_LIKE3;
+        SET_FLOAT32 = "fmi3SetFloat32": SET_LIKE3;
+        SET_INT8 = "fmi3SetInt8": SET_LIKE3;
+        SET_UINT8 = "fmi3SetUInt8": SET_LIKE3;
+        SET_INT16 = "fmi3SetInt16": SET_LIKE3;
+        SET_UINT16 = "fmi3SetUInt16": SET_LIKE3;
+        SET_UINT32 = "fmi3SetUInt32": SET_LIKE3;
+        SET_INT64 = "fmi3SetInt64": SET_LIKE3;
+        SET_UINT64 = "fmi3SetUInt64": SET_LIKE3;
+        SET_STRING = "fmi3SetString": SET_LIKE3;
+        SET_BINARY = "fmi3SetBinary": SET_LIKE3;
+        GET_CLOCK = "fmi3GetClock": NEVER;
+        SET_CLOCK = "fmi3SetClock": NEVER;
+        GET_NUMBER_OF_VARIABLE_DEPENDENCIES = "fmi3GetNumberOfVariableDependencies": FREE_LIKE3;
+        GET_VARIABLE_DEPENDENCIES = "fmi3GetVariableDependencies": FREE_LIKE3;
+        GET_FMU_STATE = "fmi3GetFMUState": FREE_LIKE3;
+        SET_FMU_STATE = "fmi3SetFMUState": FREE_LIKE3;
+        FREE_FMU_STATE = "fmi3FreeFMUState": FREE_LIKE3;
+        SERIALIZED_FMU_STATE_SIZE = "fmi3SerializedFMUStateSize": FREE_LIKE3;
+        SERIALIZE_FMU_STATE = "fmi3SerializeFMUState": FREE_LIKE3;
+        DESERIALIZE_FMU_STATE = "fmi3DeserializeFMUState": FREE_LIKE3;
+        GET_DIRECTIONAL_DERIVATIVE = "fmi3GetDirectionalDerivative": INIT | STEP | TERMINATED | ERROR;
+        GET_ADJOINT_DERIVATIVE = "fmi3GetAdjointDerivative": INIT | STEP | TERMINATED | ERROR;
+        ENTER_CONFIGURATION_MODE = "fmi3EnterConfigurationMode": NEVER;
+        EXIT_CONFIGURATION_MODE = "fmi3ExitConfigurationMode": NEVER;
+        GET_INTERVAL_DECIMAL = "fmi3GetIntervalDecimal": NEVER;
+        GET_INTERVAL_FRACTION = "fmi3GetIntervalFraction": NEVER;
+        GET_SHIFT_DECIMAL = "fmi3GetShiftDecimal": NEVER;
+        GET_SHIFT_FRACTION = "fmi3GetShiftFraction": NEVER;
+        SET_INTERVAL_DECIMAL = "fmi3SetIntervalDecimal": NEVER;
+        SET_INTERVAL_FRACTION = "fmi3SetIntervalFraction": NEVER;
+        SET_SHIFT_DECIMAL = "fmi3SetShiftDecimal": NEVER;
+        SET_SHIFT_FRACTION = "fmi3SetShiftFraction": NEVER;
+        EVALUATE_DISCRETE_STATES = "fmi3EvaluateDiscreteStates": NEVER;
+        UPDATE_DISCRETE_STATES = "fmi3UpdateDiscreteStates": NEVER;
+        // Model Exchange.
+        ENTER_CONTINUOUS_TIME_MODE = "fmi3EnterContinuousTimeMode": NEVER;
+        COMPLETED_INTEGRATOR_STEP = "fmi3CompletedIntegratorStep": NEVER;
+        SET_TIME = "fmi3SetTime": NEVER;
+        SET_CONTINUOUS_STATES = "fmi3SetContinuousStates": NEVER;
+        GET_CONTINUOUS_STATE_DERIVATIVES = "fmi3GetContinuousStateDerivatives": NEVER;
+        GET_EVENT_INDICATORS = "fmi3GetEventIndicators": NEVER;
+        GET_CONTINUOUS_STATES = "fmi3GetContinuousStates": NEVER;
+        GET_NOMINALS_OF_CONTINUOUS_STATES = "fmi3GetNominalsOfContinuousStates": NEVER;
+        GET_NUMBER_OF_EVENT_INDICATORS = "fmi3GetNumberOfEventIndicators": NEVER;
+        GET_NUMBER_OF_CONTINUOUS_STATES = "fmi3GetNumberOfContinuousStates": NEVER;
+        ENTER_STEP_MODE = "fmi3EnterStepMode": NEVER;
+        GET_OUTPUT_DERIVATIVES = "fmi3GetOutputDerivatives": STEP | TERMINATED | ERROR;
+        DO_STEP = "fmi3DoStep": STEP;
+        ACTIVATE_MODEL_PARTITION = "fmi3ActivateModelPartition": NEVER;
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
