@@ -14,27 +14,55 @@ from pathlib import Path
 import fmpy
 import numpy as np
 from fmpy.fmi2 import FMU2Slave
+from fmpy.fmi3 import FMU3Slave
 
 from quadfmu.interop import ssp
 from quadfmu.interop.container import ORDER, SCENARIO_FMU, links
+
+class _Fmi3:
+    """An FMI 3.0 co-simulation instance behind FMU2Slave's few calls used here."""
+
+    def __init__(self, path: Path, md, model: str, name: str) -> None:
+        self.s = FMU3Slave(guid=md.guid, unzipDirectory=fmpy.extract(str(path)),
+                           modelIdentifier=model, instanceName=name)
+        self.s.instantiate()
+        self.s.enterInitializationMode(startTime=0.0)
+        self.s.exitInitializationMode()
+        self.getReal, self.setReal = self.s.getFloat64, self.s.setFloat64
+        self.terminate, self.freeInstance = self.s.terminate, self.s.freeInstance
+
+    def doStep(self, t: float, h: float) -> None:
+        self.s.doStep(t, h)
+
+
+def _initialized(path: Path, md, model: str, name: str):
+    """The FMU at ``path`` instantiated and initialised at time 0 (FMI 2.0 or 3.0)."""
+    if md.fmiVersion.startswith("3"):
+        return _Fmi3(path, md, model, name)
+    s = FMU2Slave(guid=md.guid, unzipDirectory=fmpy.extract(str(path)), modelIdentifier=model,
+                  instanceName=name)
+    s.instantiate()
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    return s
+
 
 LOGGED = {"x": ("QuadrotorPlant", "x"), "z": ("QuadrotorPlant", "z"),
           "thrust": ("QuadrotorController", "thrust")}
 
 
-def jacobi_loop(fmu_dir: Path, stop: float, h: float, zero_start: bool) -> dict[str, np.ndarray]:
-    """Logged values after each step (``x``, ``z``, ``thrust``) and the scenario's ``ise`` at the end."""
+def jacobi_loop(fmu_dir: Path, stop: float, h: float, zero_start: bool,
+                log_all: bool = False) -> dict[str, np.ndarray]:
+    """Logged values after each step (``x``, ``z``, ``thrust``; with ``log_all`` also ``all``,
+    every connected value, in sorted (model, output) order) and the scenario's ``ise`` at the
+    end. FMI 2.0 or FMI 3.0 FMUs, as ``fmu_dir`` holds."""
     fmus, vrs = {}, {}
     try:
         for name, model in ssp.COMPONENTS:
             md = fmpy.read_model_description(str(fmu_dir / f"{model}.fmu"))
-            s = FMU2Slave(guid=md.guid, unzipDirectory=fmpy.extract(str(fmu_dir / f"{model}.fmu")),
-                          modelIdentifier=model, instanceName=name)
-            s.instantiate()
-            s.setupExperiment(startTime=0.0)
-            s.enterInitializationMode()
-            s.exitInitializationMode()
-            fmus[model], vrs[model] = s, {v.name: v.valueReference for v in md.modelVariables}
+            fmus[model] = _initialized(fmu_dir / f"{model}.fmu", md, model, name)
+            vrs[model] = {v.name: v.valueReference for v in md.modelVariables}
         wiring = links({m: list(fmpy.read_model_description(str(fmu_dir / f"{m}.fmu")).modelVariables)
                         for m in ORDER})
 
@@ -52,6 +80,8 @@ def jacobi_loop(fmu_dir: Path, stop: float, h: float, zero_start: bool) -> dict[
             values = read()
             for key, source in LOGGED.items():
                 log[key].append(values[source])
+            if log_all:
+                log.setdefault("all", []).append([values[k] for k in sorted(values)])
             time += h
         out = {k: np.array(v) for k, v in log.items()}
         out["ise"] = np.array(fmus[SCENARIO_FMU].getReal([vrs[SCENARIO_FMU][f"ise.{a}"] for a in "xyz"]))
