@@ -260,13 +260,153 @@ pub(crate) fn dependency_indices<M>(vars: &[Variable<M>], names: Names) -> Vec<u
     idx
 }
 
-/// The `dependencies` attribute: the 1-based indices of `names`, ascending, once each.
-fn index_list<M>(vars: &[Variable<M>], names: Names) -> String {
-    let v: Vec<String> = dependency_indices(vars, names)
-        .into_iter()
-        .map(|i| (i + 1).to_string())
-        .collect();
+/// `numbers` as an attribute value: space-separated, in the given order.
+pub(crate) fn number_list(numbers: impl IntoIterator<Item = usize>) -> String {
+    let v: Vec<String> = numbers.into_iter().map(|n| n.to_string()).collect();
     v.join(" ")
+}
+
+/// The attributes of the root element every FMI version shares: `fmiVersion`, `modelName`, the
+/// model's identifying token (`token`: FMI 2.0's `guid`, FMI 3.0's `instantiationToken`, both
+/// `M::GUID`), then the description and the provenance.
+pub(crate) fn root_attributes<M: Model>(
+    fmi_version: &'static str,
+    token: &'static str,
+) -> Vec<(&'static str, &'static str)> {
+    let p = M::PROVENANCE;
+    vec![
+        ("fmiVersion", fmi_version),
+        ("modelName", M::MODEL_IDENTIFIER),
+        (token, M::GUID),
+        ("description", M::DESCRIPTION),
+        ("author", p.author),
+        ("version", p.version),
+        ("copyright", p.copyright),
+        ("license", p.license),
+        ("generationTool", p.generation_tool),
+        ("variableNamingConvention", "structured"),
+    ]
+}
+
+/// The units of `vars`, sorted, once each.
+pub(crate) fn table_units<M>(vars: &[Variable<M>]) -> Vec<&'static str> {
+    let mut unit_names: Vec<&'static str> = vars.iter().filter_map(|v| v.unit).collect();
+    unit_names.sort_unstable();
+    unit_names.dedup();
+    unit_names
+}
+
+/// `<UnitDefinitions>` of `unit_names` with their base units (the same in FMI 2.0 and 3.0);
+/// nothing when there are none.
+pub(crate) fn unit_definitions(x: &mut Xml, unit_names: &[&str]) -> Result<(), XmlError> {
+    if unit_names.is_empty() {
+        return Ok(());
+    }
+    x.start("UnitDefinitions", &[])?;
+    for &u in unit_names {
+        let base = units::base_unit(u).map_err(XmlError)?;
+        let exps: Vec<(&str, String)> = base
+            .attributes()
+            .into_iter()
+            .map(|(k, e)| (k, e.to_string()))
+            .collect();
+        if exps.is_empty() {
+            x.empty("Unit", &[("name", u)])?;
+        } else {
+            x.start("Unit", &[("name", u)])?;
+            let attrs: Vec<(&str, &str)> = exps.iter().map(|(k, e)| (*k, e.as_str())).collect();
+            x.empty("BaseUnit", &attrs)?;
+            x.end("Unit")?;
+        }
+    }
+    x.end("UnitDefinitions")
+}
+
+/// `<LogCategories>` ([`LOG_CATEGORIES`]), the descriptions' `fmi2` status names (`fmi2Error`)
+/// written with `status_prefix` (`fmi3` gives `fmi3Error`).
+pub(crate) fn log_categories(x: &mut Xml, status_prefix: &str) -> Result<(), XmlError> {
+    x.start("LogCategories", &[])?;
+    for (name, description, _) in LOG_CATEGORIES {
+        let description = description.replace("fmi2", status_prefix);
+        x.empty("Category", &[("name", name), ("description", &description)])?;
+    }
+    x.end("LogCategories")
+}
+
+/// `<DefaultExperiment>` ([`START_TIME`], [`STOP_TIME`], [`STEP_SIZE`]).
+pub(crate) fn default_experiment(x: &mut Xml) -> Result<(), XmlError> {
+    let (start, stop, step) = (
+        START_TIME.to_string(),
+        STOP_TIME.to_string(),
+        STEP_SIZE.to_string(),
+    );
+    x.empty(
+        "DefaultExperiment",
+        &[
+            ("startTime", &start),
+            ("stopTime", &stop),
+            ("stepSize", &step),
+        ],
+    )
+}
+
+/// The attributes of variable `v` every FMI version shares (`vr`: its value reference as text):
+/// name, value reference, description (when not empty), causality, variability and `initial`.
+pub(crate) fn variable_attributes<'a, M>(
+    v: &'a Variable<M>,
+    vr: &'a str,
+) -> Vec<(&'static str, &'a str)> {
+    let mut attrs: Vec<(&str, &str)> = vec![("name", v.name), ("valueReference", vr)];
+    if !v.description.is_empty() {
+        attrs.push(("description", v.description));
+    }
+    attrs.push(("causality", v.causality.name()));
+    attrs.push(("variability", variability_attr(v.variability)));
+    if let Some(initial) = initial_attr(v) {
+        attrs.push(("initial", initial));
+    }
+    attrs
+}
+
+/// The type attributes of variable `v` (`start`: its [`start_value`]): unit and start.
+pub(crate) fn type_attributes<'a, M>(
+    v: &'a Variable<M>,
+    start: &'a Option<String>,
+) -> Vec<(&'static str, &'a str)> {
+    let mut attrs: Vec<(&str, &str)> = Vec::new();
+    if let Some(u) = v.unit {
+        attrs.push(("unit", u));
+    }
+    if let Some(s) = start {
+        attrs.push(("start", s));
+    }
+    attrs
+}
+
+/// One unknown of `<ModelStructure>`: its index in the table and the 0-based indices of what it
+/// depends on ([`dependency_indices`]).
+pub(crate) struct Unknown {
+    pub(crate) index: usize,
+    pub(crate) dependencies: Vec<usize>,
+}
+
+/// The unknowns of `<ModelStructure>` of table `vars`: the outputs with their dependencies at
+/// communication points, then the initial unknowns ([`initial_unknown`]) with theirs in
+/// Initialization Mode, each in table order.
+pub(crate) fn unknowns<M>(vars: &[Variable<M>]) -> (Vec<Unknown>, Vec<Unknown>) {
+    let list = |keep: fn(&Variable<M>) -> bool, names: fn(&Dependencies) -> Names| {
+        (0..vars.len())
+            .filter(|&i| keep(&vars[i]))
+            .map(|i| Unknown {
+                index: i,
+                dependencies: dependency_indices(vars, names(&vars[i].dependencies)),
+            })
+            .collect::<Vec<_>>()
+    };
+    (
+        list(|v| v.causality == Causality::Output, |d| d.step),
+        list(initial_unknown, |d| d.init),
+    )
 }
 
 /// `modelDescription.xml` of model `M`.
@@ -276,23 +416,9 @@ pub fn model_description<M: Model>() -> Result<String, XmlError> {
     let default = M::default();
     let mut x = Xml::new();
     x.decl()?;
-    let p = M::PROVENANCE;
-    x.start(
-        "fmiModelDescription",
-        &[
-            ("fmiVersion", "2.0"),
-            ("modelName", M::MODEL_IDENTIFIER),
-            ("guid", M::GUID),
-            ("description", M::DESCRIPTION),
-            ("author", p.author),
-            ("version", p.version),
-            ("copyright", p.copyright),
-            ("license", p.license),
-            ("generationTool", p.generation_tool),
-            ("variableNamingConvention", "structured"),
-            ("numberOfEventIndicators", "0"),
-        ],
-    )?;
+    let mut root = root_attributes::<M>("2.0", "guid");
+    root.push(("numberOfEventIndicators", "0"));
+    x.start("fmiModelDescription", &root)?;
     x.empty(
         "CoSimulation",
         &[
@@ -309,103 +435,35 @@ pub fn model_description<M: Model>() -> Result<String, XmlError> {
             ("providesDirectionalDerivative", "false"),
         ],
     )?;
-
-    let mut unit_names: Vec<&str> = vars.iter().filter_map(|v| v.unit).collect();
-    unit_names.sort_unstable();
-    unit_names.dedup();
-    if !unit_names.is_empty() {
-        x.start("UnitDefinitions", &[])?;
-        for u in unit_names {
-            let base = units::base_unit(u).map_err(XmlError)?;
-            let exps: Vec<(&str, String)> = base
-                .attributes()
-                .into_iter()
-                .map(|(k, e)| (k, e.to_string()))
-                .collect();
-            if exps.is_empty() {
-                x.empty("Unit", &[("name", u)])?;
-            } else {
-                x.start("Unit", &[("name", u)])?;
-                let attrs: Vec<(&str, &str)> = exps.iter().map(|(k, e)| (*k, e.as_str())).collect();
-                x.empty("BaseUnit", &attrs)?;
-                x.end("Unit")?;
-            }
-        }
-        x.end("UnitDefinitions")?;
-    }
-
-    x.start("LogCategories", &[])?;
-    for (name, description, _) in LOG_CATEGORIES {
-        x.empty("Category", &[("name", name), ("description", description)])?;
-    }
-    x.end("LogCategories")?;
-
-    let (start, stop, step) = (
-        START_TIME.to_string(),
-        STOP_TIME.to_string(),
-        STEP_SIZE.to_string(),
-    );
-    x.empty(
-        "DefaultExperiment",
-        &[
-            ("startTime", &start),
-            ("stopTime", &stop),
-            ("stepSize", &step),
-        ],
-    )?;
+    unit_definitions(&mut x, &table_units(vars))?;
+    log_categories(&mut x, "fmi2")?;
+    default_experiment(&mut x)?;
 
     x.start("ModelVariables", &[])?;
     for v in vars {
         let vr = v.vr.to_string();
-        let mut attrs: Vec<(&str, &str)> = vec![("name", v.name), ("valueReference", &vr)];
-        if !v.description.is_empty() {
-            attrs.push(("description", v.description));
-        }
-        attrs.push(("causality", v.causality.name()));
-        attrs.push(("variability", variability_attr(v.variability)));
-        if let Some(initial) = initial_attr(v) {
-            attrs.push(("initial", initial));
-        }
-        x.start("ScalarVariable", &attrs)?;
+        x.start("ScalarVariable", &variable_attributes(v, &vr))?;
         let start = start_value(v, &default);
-        let mut type_attrs: Vec<(&str, &str)> = Vec::new();
-        if let Some(u) = v.unit {
-            type_attrs.push(("unit", u));
-        }
-        if let Some(s) = &start {
-            type_attrs.push(("start", s));
-        }
-        x.empty(type_name(&v.access), &type_attrs)?;
+        x.empty(type_name(&v.access), &type_attributes(v, &start))?;
         x.end("ScalarVariable")?;
     }
     x.end("ModelVariables")?;
 
-    let outputs: Vec<usize> = (0..vars.len())
-        .filter(|&i| vars[i].causality == Causality::Output)
-        .collect();
-    let initial_unknowns: Vec<usize> = (0..vars.len())
-        .filter(|&i| initial_unknown(&vars[i]))
-        .collect();
     // No <Derivatives>: the models declare no continuous states (a co-simulation FMU need not
-    // expose them, section 2.2.8).
+    // expose them, section 2.2.8). Indices and dependencies are 1-based.
+    let (outputs, initial_unknowns) = unknowns(vars);
     x.start("ModelStructure", &[])?;
-    if !outputs.is_empty() {
-        x.start("Outputs", &[])?;
-        for &i in &outputs {
-            let index = (i + 1).to_string();
-            let deps = index_list(vars, vars[i].dependencies.step);
+    for (list, container) in [(outputs, "Outputs"), (initial_unknowns, "InitialUnknowns")] {
+        if list.is_empty() {
+            continue;
+        }
+        x.start(container, &[])?;
+        for u in list {
+            let index = (u.index + 1).to_string();
+            let deps = number_list(u.dependencies.iter().map(|i| i + 1));
             x.empty("Unknown", &[("index", &index), ("dependencies", &deps)])?;
         }
-        x.end("Outputs")?;
-    }
-    if !initial_unknowns.is_empty() {
-        x.start("InitialUnknowns", &[])?;
-        for &i in &initial_unknowns {
-            let index = (i + 1).to_string();
-            let deps = index_list(vars, vars[i].dependencies.init);
-            x.empty("Unknown", &[("index", &index), ("dependencies", &deps)])?;
-        }
-        x.end("InitialUnknowns")?;
+        x.end(container)?;
     }
     x.end("ModelStructure")?;
     x.end("fmiModelDescription")?;
