@@ -4,7 +4,7 @@
 use super::instance::{ModelSlave, Slave};
 use super::model::Model;
 #[cfg(feature = "tools")]
-use super::{doc, xml};
+use super::{doc, xml, xml3};
 
 /// Everything the glue, the XML generator and the packager need to know about one model.
 pub struct ModelEntry {
@@ -15,6 +15,9 @@ pub struct ModelEntry {
     /// Generates `modelDescription.xml`.
     #[cfg(feature = "tools")]
     pub model_description: fn() -> Result<String, xml::XmlError>,
+    /// Generates the FMI 3.0 `modelDescription.xml`.
+    #[cfg(feature = "tools")]
+    pub model_description3: fn() -> Result<String, xml::XmlError>,
     /// Generates `documentation/index.html`.
     #[cfg(feature = "tools")]
     pub documentation: fn() -> Result<String, xml::XmlError>,
@@ -33,6 +36,8 @@ impl ModelEntry {
             new_slave: ModelSlave::<M>::boxed,
             #[cfg(feature = "tools")]
             model_description: xml::model_description::<M>,
+            #[cfg(feature = "tools")]
+            model_description3: xml3::model_description3::<M>,
             #[cfg(feature = "tools")]
             documentation: doc::documentation::<M>,
             #[cfg(feature = "tools")]

@@ -8,7 +8,8 @@
 //!   checks the instance pointer and the state machine of the standard, catches panics and logs
 //!   through the master's logger ([`exports`], [`state`], [`log`]);
 //! - FMU state get/set/serialize ([`serial`]);
-//! - with feature `tools`: `modelDescription.xml` with an exact `<ModelStructure>` ([`xml`]),
+//! - with feature `tools`: `modelDescription.xml` with an exact `<ModelStructure>` ([`xml`];
+//!   the FMI 3.0 one from the same table, [`xml3`]),
 //!   `documentation/index.html` and a Markdown interface table ([`doc`]), and the `.fmu`
 //!   archive ([`package`]).
 //!
@@ -97,5 +98,6 @@ pub mod types;
 pub mod units;
 #[cfg(feature = "tools")]
 pub mod xml;
+pub mod xml3;
 
 pub use entry::ModelEntry;
