@@ -94,10 +94,7 @@ pub fn fmu_archive_at_revision(
     win64_dll: Option<&[u8]>,
     revision: Option<&str>,
 ) -> Result<Vec<u8>, PackageError> {
-    let mut xml = (entry.model_description)()?;
-    if let Some(rev) = revision {
-        xml = stamp_revision(&xml, rev)?;
-    }
+    let xml = generated_description(entry.model_description, revision)?;
     let html = (entry.documentation)()?;
     let names = entry_names(entry.model_identifier, win64_dll.is_some());
     let mut data: Vec<(&[u8], u32)> = vec![(xml.as_bytes(), 0o644), (linux64_so, 0o755)];
@@ -105,17 +102,133 @@ pub fn fmu_archive_at_revision(
         data.push((dll, 0o755));
     }
     data.push((html.as_bytes(), 0o644));
+    zip_files(names.iter().map(String::as_str).zip(data))
+}
+
+/// The `modelDescription.xml` that `generate` writes, with `revision` stamped into it
+/// ([`stamp_revision`]) when given.
+fn generated_description(
+    generate: fn() -> Result<String, XmlError>,
+    revision: Option<&str>,
+) -> Result<String, PackageError> {
+    let xml = generate()?;
+    match revision {
+        Some(rev) => stamp_revision(&xml, rev),
+        None => Ok(xml),
+    }
+}
+
+/// A deterministic zip of `files` (`(name, (bytes, unix mode))`, in archive order): deflate
+/// level 6, the zip epoch as every timestamp.
+fn zip_files<'a>(
+    files: impl IntoIterator<Item = (&'a str, (&'a [u8], u32))>,
+) -> Result<Vec<u8>, PackageError> {
     let mut zip = ZipWriter::new(Cursor::new(Vec::new()));
-    for (name, (bytes, mode)) in names.iter().zip(data) {
+    for (name, (bytes, mode)) in files {
         let options = SimpleFileOptions::default()
             .compression_method(CompressionMethod::Deflated)
             .compression_level(Some(6))
             .last_modified_time(DateTime::default())
             .unix_permissions(mode);
-        zip.start_file(name.as_str(), options)?;
+        zip.start_file(name, options)?;
         zip.write_all(bytes)?;
     }
     Ok(zip.finish()?.into_inner())
+}
+
+/// A platform an FMI 3.0 FMU carries a binary for (FMI 3.0 section 2.5.1.1, platform tuples).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Platform3 {
+    /// `x86_64-linux`: the shared library `<id>.so`.
+    X86_64Linux,
+    /// `x86_64-windows`: the DLL `<id>.dll`.
+    X86_64Windows,
+    /// `aarch64-linux`: the shared library `<id>.so`.
+    Aarch64Linux,
+}
+
+impl Platform3 {
+    /// Every platform, in archive order.
+    pub const ALL: [Platform3; 3] = [
+        Platform3::X86_64Linux,
+        Platform3::X86_64Windows,
+        Platform3::Aarch64Linux,
+    ];
+
+    /// The platform tuple, the folder under `binaries/`.
+    pub fn tuple(self) -> &'static str {
+        match self {
+            Platform3::X86_64Linux => "x86_64-linux",
+            Platform3::X86_64Windows => "x86_64-windows",
+            Platform3::Aarch64Linux => "aarch64-linux",
+        }
+    }
+
+    /// The file name extension of the binary.
+    pub fn extension(self) -> &'static str {
+        match self {
+            Platform3::X86_64Windows => "dll",
+            Platform3::X86_64Linux | Platform3::Aarch64Linux => "so",
+        }
+    }
+
+    /// The binary's path inside the archive of model `id`: `binaries/<tuple>/<id>.<extension>`.
+    pub fn binary_path(self, id: &str) -> String {
+        format!("binaries/{}/{id}.{}", self.tuple(), self.extension())
+    }
+}
+
+/// The paths inside the FMI 3.0 archive of model `id` with binaries for `platforms`, in archive
+/// order (the binaries in [`Platform3::ALL`] order, whatever the order of `platforms`).
+pub fn entry_names3(id: &str, platforms: &[Platform3]) -> Vec<String> {
+    let mut names = vec!["modelDescription.xml".to_owned()];
+    names.extend(
+        Platform3::ALL
+            .iter()
+            .filter(|p| platforms.contains(p))
+            .map(|p| p.binary_path(id)),
+    );
+    names.push("documentation/index.html".to_owned());
+    names
+}
+
+/// The FMI 3.0 `.fmu` archive of `entry`: its FMI 3.0 `modelDescription.xml` (with `revision`
+/// stamped in, as [`fmu_archive_at_revision`] does), the given binaries (at least one, each
+/// platform once; an FMU need not carry every platform) and `documentation/index.html`, in the
+/// order of [`entry_names3`]. Deterministic, as [`fmu_archive`].
+pub fn fmu3_archive(
+    entry: &ModelEntry,
+    binaries: &[(Platform3, &[u8])],
+    revision: Option<&str>,
+) -> Result<Vec<u8>, PackageError> {
+    let id = entry.model_identifier;
+    if binaries.is_empty() {
+        return Err(PackageError(format!(
+            "{id}: an FMU needs at least one binary"
+        )));
+    }
+    let mut sorted: Vec<(Platform3, &[u8])> = binaries.to_vec();
+    sorted.sort_by_key(|&(p, _)| p);
+    if let Some(w) = sorted.windows(2).find(|w| w[0].0 == w[1].0) {
+        return Err(PackageError(format!(
+            "{id}: two binaries for {}",
+            w[0].0.tuple()
+        )));
+    }
+    let xml = generated_description(entry.model_description3, revision)?;
+    let html = (entry.documentation)()?;
+    let mut files: Vec<(String, (&[u8], u32))> =
+        vec![("modelDescription.xml".to_owned(), (xml.as_bytes(), 0o644))];
+    files.extend(
+        sorted
+            .iter()
+            .map(|&(p, bytes)| (p.binary_path(id), (bytes, 0o755))),
+    );
+    files.push((
+        "documentation/index.html".to_owned(),
+        (html.as_bytes(), 0o644),
+    ));
+    zip_files(files.iter().map(|(n, d)| (n.as_str(), *d)))
 }
 
 /// `xml` (a generated `modelDescription.xml`) with `revision` added to the root element's

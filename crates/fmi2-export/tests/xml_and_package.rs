@@ -330,3 +330,106 @@ fn write_linux64_fmu_writes_the_archive_and_names_a_missing_library() {
     assert!(err.to_string().contains("absent.so"), "{err}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// The names and bytes of every file of a zip archive, in archive order.
+fn archive_files(bytes: &[u8]) -> Vec<(String, Vec<u8>)> {
+    use std::io::Read;
+    let mut z = zip::ZipArchive::new(std::io::Cursor::new(bytes)).unwrap();
+    (0..z.len())
+        .map(|i| {
+            let mut f = z.by_index(i).unwrap();
+            let mut data = Vec::new();
+            f.read_to_end(&mut data).unwrap();
+            (f.name().unwrap().into_owned(), data)
+        })
+        .collect()
+}
+
+/// The FMI 3.0 archive: deterministic, the FMI 3.0 description, each binary at its platform
+/// tuple in a fixed order whatever the order given, executable; each platform at most once.
+#[test]
+fn fmi3_packaging_is_deterministic_and_complete() {
+    use fmi2_export::package::{entry_names3, fmu3_archive, Platform3 as P};
+    let (so, dll, arm) = (
+        &b"\x7fELF x86-64"[..],
+        &b"MZ dll"[..],
+        &b"\x7fELF aarch64"[..],
+    );
+    let all = [
+        (P::Aarch64Linux, arm),
+        (P::X86_64Linux, so),
+        (P::X86_64Windows, dll),
+    ];
+    let a = fmu3_archive(entry(), &all, None).unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(1100));
+    let b = fmu3_archive(entry(), &all, None).unwrap();
+    assert!(a == b, "two packagings differ");
+    let files = archive_files(&a);
+    let names: Vec<&str> = files.iter().map(|(n, _)| n.as_str()).collect();
+    assert_eq!(
+        names,
+        [
+            "modelDescription.xml",
+            "binaries/x86_64-linux/TestIntegrator.so",
+            "binaries/x86_64-windows/TestIntegrator.dll",
+            "binaries/aarch64-linux/TestIntegrator.so",
+            "documentation/index.html",
+        ]
+    );
+    assert_eq!(names, entry_names3("TestIntegrator", &P::ALL));
+    let md = String::from_utf8(files[0].1.clone()).unwrap();
+    assert_eq!(md, (entry().model_description3)().unwrap());
+    assert!(md.contains("fmiVersion=\"3.0\""));
+    assert_eq!((&*files[1].1, &*files[2].1, &*files[3].1), (so, dll, arm));
+    assert_eq!(files[4].1, (entry().documentation)().unwrap().into_bytes());
+    let mut z = zip::ZipArchive::new(std::io::Cursor::new(a)).unwrap();
+    assert_eq!(
+        z.by_name("binaries/aarch64-linux/TestIntegrator.so")
+            .unwrap()
+            .unix_mode(),
+        Some(0o100755)
+    );
+
+    let linux = fmu3_archive(entry(), &[(P::X86_64Linux, so)], None).unwrap();
+    let names: Vec<String> = archive_files(&linux).into_iter().map(|(n, _)| n).collect();
+    assert_eq!(names, entry_names3("TestIntegrator", &[P::X86_64Linux]));
+    assert!(fmu3_archive(entry(), &[], None).is_err());
+    let twice = fmu3_archive(
+        entry(),
+        &[(P::X86_64Linux, so), (P::X86_64Linux, arm)],
+        None,
+    );
+    assert!(twice.unwrap_err().to_string().contains("x86_64-linux"));
+}
+
+/// The revision is stamped into the FMI 3.0 description as into the FMI 2.0 one: `version` and
+/// `generationTool` of the root only, the rest as generated.
+#[test]
+fn fmi3_archive_stamps_the_revision() {
+    use fmi2_export::package::{fmu3_archive, stamp_revision, Platform3};
+    let generated = (entry().model_description3)().unwrap();
+    let stamped = stamp_revision(&generated, "0123abcd4567-dirty").unwrap();
+    let expected = generated
+        .replacen(
+            " version=\"0.1.0\"",
+            " version=\"0.1.0+git.0123abcd4567-dirty\"",
+            1,
+        )
+        .replacen(
+            "generationTool=\"fmi2-export 0.1.0\"",
+            "generationTool=\"fmi2-export 0.1.0 (git 0123abcd4567-dirty)\"",
+            1,
+        );
+    assert_ne!(stamped, generated);
+    assert_eq!(stamped, expected);
+    assert!(stamped.contains("fmiVersion=\"3.0\""));
+    let fmu = fmu3_archive(
+        entry(),
+        &[(Platform3::X86_64Linux, b"so")],
+        Some("0123abcd4567-dirty"),
+    )
+    .unwrap();
+    assert_eq!(archive_files(&fmu)[0].1, stamped.into_bytes());
+    let bad = fmu3_archive(entry(), &[(Platform3::X86_64Linux, b"so")], Some("a b"));
+    assert!(bad.is_err());
+}
