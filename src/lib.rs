@@ -9,7 +9,8 @@ pub use fmi2_export as fmi;
 pub mod models;
 
 // The exported models: the single list. Add a model type implementing `fmi::model::Model` here,
-// then run `make xml` to (re)generate modelDescription/<id>.xml. This also defines the exported
+// then run `make xml` to (re)generate modelDescription/<id>.xml (and modelDescription/fmi3/<id>.xml,
+// FMI 3.0). This also defines the exported
 // `fmi2*` C symbols (module `c_api`).
 fmi2_export::export_fmus!(
     models::Controller,

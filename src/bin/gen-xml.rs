@@ -1,9 +1,10 @@
-//! Writes `modelDescription/<modelIdentifier>.xml` for every exported model, and
+//! Writes `modelDescription/<modelIdentifier>.xml` (FMI 2.0) and
+//! `modelDescription/fmi3/<modelIdentifier>.xml` (FMI 3.0) for every exported model, and
 //! `docs/interface.md` (every model's variable table in Markdown).
 //!
 //! Usage: `cargo run --features tools --bin gen-xml [-- --check] [DIR]` (or `make xml`); DIR
-//! defaults to `modelDescription/` in the crate root. With `--check`, writes nothing and exits 1
-//! if a file differs.
+//! defaults to `modelDescription/` in the crate root (the FMI 3.0 files go to `DIR/fmi3/`). With
+//! `--check`, writes nothing and exits 1 if a file differs.
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -19,27 +20,33 @@ fn main() -> ExitCode {
         }
     }
     let mut ok = true;
+    let fmi3 = dir.join("fmi3");
     for entry in quadrotor_fmu::MODELS {
-        let path = dir.join(format!("{}.xml", entry.model_identifier));
-        let xml = match (entry.model_description)() {
-            Ok(x) => x,
-            Err(e) => {
-                eprintln!("gen-xml: {}: {e}", entry.model_identifier);
+        for (dir, generate) in [
+            (&dir, entry.model_description),
+            (&fmi3, entry.model_description3),
+        ] {
+            let path = dir.join(format!("{}.xml", entry.model_identifier));
+            let xml = match generate() {
+                Ok(x) => x,
+                Err(e) => {
+                    eprintln!("gen-xml: {}: {e}", path.display());
+                    return ExitCode::FAILURE;
+                }
+            };
+            if check {
+                if std::fs::read_to_string(&path).ok().as_deref() != Some(xml.as_str()) {
+                    eprintln!("gen-xml: {} is out of date", path.display());
+                    ok = false;
+                }
+            } else if let Err(e) =
+                std::fs::create_dir_all(dir).and_then(|()| std::fs::write(&path, xml))
+            {
+                eprintln!("gen-xml: writing {}: {e}", path.display());
                 return ExitCode::FAILURE;
+            } else {
+                println!("wrote {}", path.display());
             }
-        };
-        if check {
-            if std::fs::read_to_string(&path).ok().as_deref() != Some(xml.as_str()) {
-                eprintln!("gen-xml: {} is out of date", path.display());
-                ok = false;
-            }
-        } else if let Err(e) =
-            std::fs::create_dir_all(&dir).and_then(|()| std::fs::write(&path, xml))
-        {
-            eprintln!("gen-xml: writing {}: {e}", path.display());
-            return ExitCode::FAILURE;
-        } else {
-            println!("wrote {}", path.display());
         }
     }
     let md = match quadrotor_fmu::interface_markdown() {
