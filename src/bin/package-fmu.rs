@@ -21,8 +21,7 @@ fn run() -> Result<(), String> {
     let (mut so, mut dll, mut out, mut revision) = (None, None, None, None);
     let (mut arm, mut fmi3_out) = (None, None);
     #[allow(unused_mut)]
-    let mut models: Vec<&'static ModelEntry> =
-        quadrotor_fmu::MODELS.iter().collect();
+    let mut models: Vec<&'static ModelEntry> = quadrotor_fmu::MODELS.iter().collect();
     while let Some(a) = args.next() {
         if a == "--test-models" {
             // Only for checking the glue with fmpy; needs `--features test-models`.
