@@ -294,3 +294,45 @@ macro_rules! fmu_test_harness {
         }
     };
 }
+
+/// A parsed XML element (feature `tools`): its name and attributes.
+#[cfg(feature = "tools")]
+pub type Element = (String, std::collections::HashMap<String, String>);
+
+/// Every element of `xml` in document order, with its attributes unescaped (feature `tools`):
+/// what the tests of the generated descriptions look at.
+#[cfg(feature = "tools")]
+#[allow(deprecated)] // unescape_value: the generated XML has no entities to resolve.
+pub fn xml_elements(xml: &str) -> Result<Vec<Element>, String> {
+    use quick_xml::events::Event;
+    let mut r = quick_xml::Reader::from_str(xml);
+    let mut out = Vec::new();
+    loop {
+        match r.read_event().map_err(|e| format!("XML: {e}"))? {
+            Event::Start(e) | Event::Empty(e) => {
+                let mut attrs = std::collections::HashMap::new();
+                for a in e.attributes() {
+                    let a = a.map_err(|e| format!("XML attribute: {e}"))?;
+                    let value = a.unescape_value().map_err(|e| format!("XML value: {e}"))?;
+                    attrs.insert(a.key.into_inner().to_owned(), value.into_owned());
+                }
+                out.push((e.name().into_inner().to_owned(), attrs));
+            }
+            Event::Eof => return Ok(out),
+            _ => {}
+        }
+    }
+}
+
+/// The attributes of the elements named `name` in `elements`, in document order.
+#[cfg(feature = "tools")]
+pub fn xml_find<'a>(
+    elements: &'a [Element],
+    name: &str,
+) -> Vec<&'a std::collections::HashMap<String, String>> {
+    elements
+        .iter()
+        .filter(|(n, _)| n == name)
+        .map(|(_, a)| a)
+        .collect()
+}

@@ -142,46 +142,13 @@ mod generate {
 mod tests {
     use std::collections::HashMap;
 
-    use quick_xml::events::Event;
-    use quick_xml::Reader;
-
     use super::{model_description3, time_value_reference};
     use crate::test_models::{Echo, Integrator};
+    use crate::testing::{xml_elements, xml_find as find};
     use crate::xml::model_description;
 
-    /// Every element of `xml` with its attributes, in document order.
-    #[allow(deprecated)]
     fn elements(xml: &str) -> Vec<(String, HashMap<String, String>)> {
-        let mut r = Reader::from_str(xml);
-        let mut out = Vec::new();
-        loop {
-            match r.read_event().expect("well-formed XML") {
-                Event::Start(e) | Event::Empty(e) => {
-                    let attrs = e
-                        .attributes()
-                        .map(|a| {
-                            let a = a.unwrap();
-                            let key = a.key.into_inner().to_owned();
-                            (key, a.unescape_value().unwrap().into_owned())
-                        })
-                        .collect();
-                    out.push((e.name().into_inner().to_owned(), attrs));
-                }
-                Event::Eof => break,
-                _ => {}
-            }
-        }
-        out
-    }
-
-    fn find<'a>(
-        els: &'a [(String, HashMap<String, String>)],
-        name: &str,
-    ) -> Vec<&'a HashMap<String, String>> {
-        els.iter()
-            .filter(|(n, _)| n == name)
-            .map(|(_, a)| a)
-            .collect()
+        xml_elements(xml).expect("well-formed XML")
     }
 
     /// `(valueReference, dependencies, dependenciesKind)` of the `element`s of ModelStructure.

@@ -3,10 +3,8 @@
 
 use fmi2_export::package::{entry_names, fmu_archive};
 use fmi2_export::test_models::{Echo, Integrator, TEST_MODELS};
+use fmi2_export::testing::{xml_elements, xml_find as find, Element};
 use fmi2_export::{doc, units, xml, ModelEntry};
-use quick_xml::events::Event;
-use quick_xml::Reader;
-use std::collections::HashMap;
 
 /// Every unit used by the test models has a base-unit mapping; an unknown unit is an error.
 #[test]
@@ -18,40 +16,8 @@ fn every_unit_is_mapped() {
     assert!(units::base_unit("parsec").is_err());
 }
 
-type Elem = (String, HashMap<String, String>);
-
-#[allow(deprecated)]
-fn elements(xml: &str) -> Vec<Elem> {
-    let mut r = Reader::from_str(xml);
-    let mut out = Vec::new();
-    loop {
-        match r.read_event().expect("well-formed XML") {
-            Event::Start(e) | Event::Empty(e) => {
-                let name = e.name().into_inner().to_owned();
-                let attrs = e
-                    .attributes()
-                    .map(|a| {
-                        let a = a.unwrap();
-                        (
-                            a.key.into_inner().to_owned(),
-                            a.unescape_value().unwrap().into_owned(),
-                        )
-                    })
-                    .collect();
-                out.push((name, attrs));
-            }
-            Event::Eof => break,
-            _ => {}
-        }
-    }
-    out
-}
-
-fn find<'a>(els: &'a [Elem], name: &str) -> Vec<&'a HashMap<String, String>> {
-    els.iter()
-        .filter(|(n, _)| n == name)
-        .map(|(_, a)| a)
-        .collect()
+fn elements(xml: &str) -> Vec<Element> {
+    xml_elements(xml).expect("well-formed XML")
 }
 
 #[test]
