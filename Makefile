@@ -241,7 +241,8 @@ bench-fmu:
 	cargo run --release -p passthrough-fmu --features tools --bin package-passthrough -- \
 	  $(BENCH_DIR)/fmu target/x86_64-unknown-linux-gnu/release/libpassthrough_fmu.so
 
-# Regenerate modelDescription/*.xml from the variable tables.
+# Regenerate modelDescription/*.xml (FMI 2.0) and modelDescription/fmi3/*.xml (FMI 3.0) from the
+# variable tables.
 xml:
 	cargo run --quiet --features tools --bin gen-xml
 
