@@ -9,7 +9,7 @@
 # scenario (seeds 1-5, 40 s).
 #
 # FMI 2.0 names no aarch64 platform (binaries/linux64 is x86-64 to every importer), so the FMI 2.0
-# FMUs do not carry this library; FMI 3.0's aarch64-linux would (issue: FMI 3.0 export).
+# FMUs do not carry this library; the FMI 3.0 FMUs do (binaries/aarch64-linux, ./build-fmu).
 # The library is built here, in target/aarch64-unknown-linux-gnu/release/libquadrotor_fmu.so:
 # one library holds every model, found by its GUID at fmi2Instantiate, as in each FMU.
 # Installs nothing (make aarch64-check, and make test's set-up, install the cross toolchain and

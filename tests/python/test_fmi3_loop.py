@@ -26,8 +26,8 @@ def fmi3_dir() -> Path:
 
 
 def test_the_fmi3_loop_is_the_fmi2_loop_bit_for_bit(fmi3_dir):
-    two = jacobi_loop(FMI2, 2.0, 1e-3, zero_start=False, log_all=True)
-    three = jacobi_loop(fmi3_dir, 2.0, 1e-3, zero_start=False, log_all=True)
+    two = jacobi_loop(FMI2, 2.0 - 5e-4, 1e-3, zero_start=False, log_all=True)
+    three = jacobi_loop(fmi3_dir, 2.0 - 5e-4, 1e-3, zero_start=False, log_all=True)
     assert two["all"].shape == three["all"].shape and two["all"].shape[0] == 2000
     differ = np.flatnonzero((two["all"] != three["all"]).any(axis=1))
     assert differ.size == 0, f"first differing step {differ[:1]}"

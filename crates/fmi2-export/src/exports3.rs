@@ -7,7 +7,7 @@
 //!   has (Float32, Int8 … UInt64, String, Binary) refuse every value reference. Every variable
 //!   is a scalar, so `nValues` must equal `nValueReferences`;
 //! - the independent variable `time`, value reference = the table's length
-//!   ([`time_value_reference`]), read as the instance's time and never set;
+//!   ([`time_value_reference`](super::xml3::time_value_reference)), read as the instance's time and never set;
 //! - `fmi3EnterInitializationMode` takes FMI 2.0's `fmi2SetupExperiment` arguments;
 //! - `fmi3DoStep` reports `eventHandlingNeeded`, `terminateSimulation` and `earlyReturn` (always
 //!   false: no events, no early return) and `lastSuccessfulTime`;
@@ -25,17 +25,9 @@ use super::exports::{
     c_str_or_empty, create, free_instance, guard, null_arg, slice, slice_mut, Instance,
 };
 use super::log::Logger;
-use super::model::Model;
 use super::state::{fmi3 as st, Func, Status};
 use super::types::{fmi2Boolean, fmi2Byte};
 use super::types3::*;
-
-/// FMI 3.0's value reference of the independent variable `time` of model `M`: the first after
-/// the table's `0..n`.
-pub fn time_value_reference<M: Model>() -> u32 {
-    // The registry's tables are far shorter than 2^32 variables.
-    M::variables().len() as u32
-}
 
 /// [`guard`] with FMI 3.0's status.
 ///

@@ -8,9 +8,9 @@ use std::ffi::{c_char, c_void, CStr, CString};
 use std::sync::Mutex;
 
 use self::c_api3::*;
-use fmi2_export::exports3::time_value_reference;
 use fmi2_export::test_models::Echo;
 use fmi2_export::types3::*;
+use fmi2_export::xml3::time_value_reference;
 
 const OK3: fmi3Status = fmi3Status::fmi3OK;
 const ERR3: fmi3Status = fmi3Status::fmi3Error;
