@@ -136,8 +136,17 @@ def test_dll_exports_every_fmi2_function(fmu):
     exported = {e.name.decode() for e in pe.DIRECTORY_ENTRY_EXPORT.symbols if e.name}
     missing = [f for f in FMI2_FUNCTIONS if f not in exported]
     assert not missing, missing
-    extra = sorted(e for e in exported if not e.startswith("fmi2"))
+    # The same library is the FMI 3.0 FMUs' x86_64-windows binary: every fmi3* function too.
+    assert {e for e in exported if e.startswith("fmi3")} == fmi3_functions()
+    extra = sorted(e for e in exported if not e.startswith(("fmi2", "fmi3")))
     assert not extra, f"unexpected exports: {extra}"
+
+
+def fmi3_functions() -> set[str]:
+    """Every fmi3* function of the FMI 3.0 C API, as fmpy (an independent source) binds them."""
+    import fmpy.fmi3 as f
+    return {a for c in (f._FMU3, f.FMU3Model, f.FMU3Slave, f.FMU3ScheduledExecution)
+            for a in dir(c) if a.startswith("fmi3")}
 
 
 def test_so_exports_every_fmi2_function(fmu):
