@@ -59,7 +59,11 @@ QEMU_NEEDS := qemu-system-arm=qemu-system-arm
 AARCH64_NEEDS := aarch64-linux-gnu-gcc=gcc-aarch64-linux-gnu aarch64-linux-gnu-nm=binutils-aarch64-linux-gnu \
                  aarch64-linux-gnu-readelf=binutils-aarch64-linux-gnu \
                  /usr/aarch64-linux-gnu/lib/crt1.o=libc6-dev-arm64-cross qemu-aarch64-static=qemu-user-static
-SYSTEM_NEEDS := $(MINGW_NEEDS) $(VALGRIND_NEEDS) $(WINE_NEEDS) $(QEMU_NEEDS) $(AARCH64_NEEDS)
+# tests/python/test_fmi_import.py: rust-fmi's importer (crates/fmi-import-check) generates its
+# FMI bindings with bindgen, which loads libclang.
+LIBCLANG_NEEDS := /usr/lib/llvm-14/lib/libclang.so=libclang-dev
+SYSTEM_NEEDS := $(MINGW_NEEDS) $(VALGRIND_NEEDS) $(WINE_NEEDS) $(QEMU_NEEDS) $(AARCH64_NEEDS) \
+                $(LIBCLANG_NEEDS)
 
 # `require NEEDS` (COMMAND=PACKAGE words; a COMMAND that is an absolute path is a file that must
 # exist): does nothing when every command is there. Else, as
@@ -135,6 +139,8 @@ lint:
 	cargo fmt --all --check
 	cargo clippy --workspace --all-targets --all-features -- -D warnings
 	cargo clippy -p quadrotor-fmu --lib -- -D warnings  # the shipped binary's feature set
+	cd crates/fmi-import-check && cargo fmt --check && \
+	  cargo clippy --locked --release --target-dir ../../target/fmi-import-check -- -D warnings
 
 rust-test:
 	cargo test --workspace --all-features

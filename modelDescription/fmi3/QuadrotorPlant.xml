@@ -48,6 +48,23 @@
       <BaseUnit s="1"/>
     </Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <Float64Type name="N" unit="N"/>
+    <Float64Type name="N.m" unit="N.m"/>
+    <Float64Type name="N.m.s" unit="N.m.s"/>
+    <Float64Type name="N.m.s2" unit="N.m.s2"/>
+    <Float64Type name="N.s/m" unit="N.s/m"/>
+    <Float64Type name="N.s2" unit="N.s2"/>
+    <Float64Type name="kg" unit="kg"/>
+    <Float64Type name="kg.m2" unit="kg.m2"/>
+    <Float64Type name="m" unit="m"/>
+    <Float64Type name="m/s" unit="m/s"/>
+    <Float64Type name="m/s2" unit="m/s2"/>
+    <Float64Type name="rad" unit="rad"/>
+    <Float64Type name="rad/s" unit="rad/s"/>
+    <Float64Type name="rad/s2" unit="rad/s2"/>
+    <Float64Type name="s" unit="s"/>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Informational messages"/>
     <Category name="logStatusWarning" description="Function calls returning fmi3Warning"/>
@@ -58,68 +75,68 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="40" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="62" causality="independent" variability="continuous" description="Simulation time" unit="s"/>
-    <Float64 name="thrust" valueReference="0" description="total thrust f (input_mode 1; starts at m*g of the default vehicle)" causality="input" variability="continuous" unit="N" start="19.62"/>
-    <Float64 name="tau_x" valueReference="1" description="roll torque (input_mode 1)" causality="input" variability="continuous" unit="N.m" start="0"/>
-    <Float64 name="tau_y" valueReference="2" description="pitch torque (input_mode 1)" causality="input" variability="continuous" unit="N.m" start="0"/>
-    <Float64 name="tau_z" valueReference="3" description="yaw torque (input_mode 1)" causality="input" variability="continuous" unit="N.m" start="0"/>
-    <Float64 name="omega_1" valueReference="4" description="rotor 1 (front right) speed command (input_mode 2; the four start at the hover speed of the default vehicle)" causality="input" variability="continuous" unit="rad/s" start="783.0229881682914"/>
-    <Float64 name="omega_2" valueReference="5" description="rotor 2 (rear right) speed command (input_mode 2)" causality="input" variability="continuous" unit="rad/s" start="783.0229881682914"/>
-    <Float64 name="omega_3" valueReference="6" description="rotor 3 (rear left) speed command (input_mode 2)" causality="input" variability="continuous" unit="rad/s" start="783.0229881682914"/>
-    <Float64 name="omega_4" valueReference="7" description="rotor 4 (front left) speed command (input_mode 2)" causality="input" variability="continuous" unit="rad/s" start="783.0229881682914"/>
-    <Float64 name="d_x" valueReference="8" description="disturbance acceleration d1 on x" causality="input" variability="continuous" unit="m/s2" start="0"/>
-    <Float64 name="d_y" valueReference="9" description="disturbance acceleration d2 on y" causality="input" variability="continuous" unit="m/s2" start="0"/>
-    <Float64 name="d_z" valueReference="10" description="disturbance acceleration d3 on z" causality="input" variability="continuous" unit="m/s2" start="0"/>
-    <Float64 name="d_phi" valueReference="11" description="disturbance acceleration d4 on roll" causality="input" variability="continuous" unit="rad/s2" start="0"/>
-    <Float64 name="d_theta" valueReference="12" description="disturbance acceleration d5 on pitch" causality="input" variability="continuous" unit="rad/s2" start="0"/>
-    <Float64 name="d_psi" valueReference="13" description="disturbance acceleration d6 on yaw" causality="input" variability="continuous" unit="rad/s2" start="0"/>
-    <Float64 name="x" valueReference="14" description="position x" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="y" valueReference="15" description="position y" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="z" valueReference="16" description="position z (up)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="phi" valueReference="17" description="roll phi (ZYX Euler angle)" causality="output" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="theta" valueReference="18" description="pitch theta (ZYX Euler angle)" causality="output" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="psi" valueReference="19" description="yaw psi (ZYX Euler angle, not wrapped)" causality="output" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="vx" valueReference="20" description="velocity dx/dt (world frame)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="vy" valueReference="21" description="velocity dy/dt (world frame)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="vz" valueReference="22" description="velocity dz/dt (world frame, up)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="phi_dot" valueReference="23" description="Euler-angle rate dphi/dt (not the body rate p)" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="theta_dot" valueReference="24" description="Euler-angle rate dtheta/dt (not the body rate q)" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="psi_dot" valueReference="25" description="Euler-angle rate dpsi/dt (not the body rate r)" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="rotor_1" valueReference="26" description="rotor 1 actual speed (input_mode 2 with motor lag; starts at the hover speed)" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="rotor_2" valueReference="27" description="rotor 2 actual speed" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="rotor_3" valueReference="28" description="rotor 3 actual speed" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="rotor_4" valueReference="29" description="rotor 4 actual speed" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="m" valueReference="30" description="mass" causality="parameter" variability="tunable" initial="exact" unit="kg" start="2"/>
-    <Float64 name="g" valueReference="31" description="gravitational acceleration" causality="parameter" variability="tunable" initial="exact" unit="m/s2" start="9.81"/>
-    <Float64 name="Ix" valueReference="32" description="moment of inertia about x" causality="parameter" variability="tunable" initial="exact" unit="kg.m2" start="1.25"/>
-    <Float64 name="Iy" valueReference="33" description="moment of inertia about y" causality="parameter" variability="tunable" initial="exact" unit="kg.m2" start="1.25"/>
-    <Float64 name="Iz" valueReference="34" description="moment of inertia about z" causality="parameter" variability="tunable" initial="exact" unit="kg.m2" start="2.5"/>
-    <Float64 name="l" valueReference="35" description="arm length (rotor-speed mode mixer)" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.25"/>
-    <Float64 name="k1" valueReference="36" description="translational drag on x" causality="parameter" variability="tunable" initial="exact" unit="N.s/m" start="0.012"/>
-    <Float64 name="k2" valueReference="37" description="translational drag on y" causality="parameter" variability="tunable" initial="exact" unit="N.s/m" start="0.012"/>
-    <Float64 name="k3" valueReference="38" description="translational drag on z" causality="parameter" variability="tunable" initial="exact" unit="N.s/m" start="0.012"/>
-    <Float64 name="k4" valueReference="39" description="rotational drag on roll" causality="parameter" variability="tunable" initial="exact" unit="N.m.s" start="0.011"/>
-    <Float64 name="k5" valueReference="40" description="rotational drag on pitch" causality="parameter" variability="tunable" initial="exact" unit="N.m.s" start="0.011"/>
-    <Float64 name="k6" valueReference="41" description="rotational drag on yaw" causality="parameter" variability="tunable" initial="exact" unit="N.m.s" start="0.011"/>
-    <Float64 name="C_T" valueReference="42" description="rotor thrust coefficient (not in the paper)" causality="parameter" variability="tunable" initial="exact" unit="N.s2" start="0.000008"/>
-    <Float64 name="C_M" valueReference="43" description="rotor drag-torque coefficient (not in the paper)" causality="parameter" variability="tunable" initial="exact" unit="N.m.s2" start="0.0000005"/>
+    <Float64 name="time" valueReference="62" causality="independent" variability="continuous" description="Simulation time" declaredType="s"/>
+    <Float64 name="thrust" valueReference="0" description="total thrust f (input_mode 1; starts at m*g of the default vehicle)" causality="input" variability="continuous" declaredType="N" start="19.62"/>
+    <Float64 name="tau_x" valueReference="1" description="roll torque (input_mode 1)" causality="input" variability="continuous" declaredType="N.m" start="0"/>
+    <Float64 name="tau_y" valueReference="2" description="pitch torque (input_mode 1)" causality="input" variability="continuous" declaredType="N.m" start="0"/>
+    <Float64 name="tau_z" valueReference="3" description="yaw torque (input_mode 1)" causality="input" variability="continuous" declaredType="N.m" start="0"/>
+    <Float64 name="omega_1" valueReference="4" description="rotor 1 (front right) speed command (input_mode 2; the four start at the hover speed of the default vehicle)" causality="input" variability="continuous" declaredType="rad/s" start="783.0229881682914"/>
+    <Float64 name="omega_2" valueReference="5" description="rotor 2 (rear right) speed command (input_mode 2)" causality="input" variability="continuous" declaredType="rad/s" start="783.0229881682914"/>
+    <Float64 name="omega_3" valueReference="6" description="rotor 3 (rear left) speed command (input_mode 2)" causality="input" variability="continuous" declaredType="rad/s" start="783.0229881682914"/>
+    <Float64 name="omega_4" valueReference="7" description="rotor 4 (front left) speed command (input_mode 2)" causality="input" variability="continuous" declaredType="rad/s" start="783.0229881682914"/>
+    <Float64 name="d_x" valueReference="8" description="disturbance acceleration d1 on x" causality="input" variability="continuous" declaredType="m/s2" start="0"/>
+    <Float64 name="d_y" valueReference="9" description="disturbance acceleration d2 on y" causality="input" variability="continuous" declaredType="m/s2" start="0"/>
+    <Float64 name="d_z" valueReference="10" description="disturbance acceleration d3 on z" causality="input" variability="continuous" declaredType="m/s2" start="0"/>
+    <Float64 name="d_phi" valueReference="11" description="disturbance acceleration d4 on roll" causality="input" variability="continuous" declaredType="rad/s2" start="0"/>
+    <Float64 name="d_theta" valueReference="12" description="disturbance acceleration d5 on pitch" causality="input" variability="continuous" declaredType="rad/s2" start="0"/>
+    <Float64 name="d_psi" valueReference="13" description="disturbance acceleration d6 on yaw" causality="input" variability="continuous" declaredType="rad/s2" start="0"/>
+    <Float64 name="x" valueReference="14" description="position x" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="y" valueReference="15" description="position y" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="z" valueReference="16" description="position z (up)" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="phi" valueReference="17" description="roll phi (ZYX Euler angle)" causality="output" variability="continuous" initial="calculated" declaredType="rad"/>
+    <Float64 name="theta" valueReference="18" description="pitch theta (ZYX Euler angle)" causality="output" variability="continuous" initial="calculated" declaredType="rad"/>
+    <Float64 name="psi" valueReference="19" description="yaw psi (ZYX Euler angle, not wrapped)" causality="output" variability="continuous" initial="calculated" declaredType="rad"/>
+    <Float64 name="vx" valueReference="20" description="velocity dx/dt (world frame)" causality="output" variability="continuous" initial="calculated" declaredType="m/s"/>
+    <Float64 name="vy" valueReference="21" description="velocity dy/dt (world frame)" causality="output" variability="continuous" initial="calculated" declaredType="m/s"/>
+    <Float64 name="vz" valueReference="22" description="velocity dz/dt (world frame, up)" causality="output" variability="continuous" initial="calculated" declaredType="m/s"/>
+    <Float64 name="phi_dot" valueReference="23" description="Euler-angle rate dphi/dt (not the body rate p)" causality="output" variability="continuous" initial="calculated" declaredType="rad/s"/>
+    <Float64 name="theta_dot" valueReference="24" description="Euler-angle rate dtheta/dt (not the body rate q)" causality="output" variability="continuous" initial="calculated" declaredType="rad/s"/>
+    <Float64 name="psi_dot" valueReference="25" description="Euler-angle rate dpsi/dt (not the body rate r)" causality="output" variability="continuous" initial="calculated" declaredType="rad/s"/>
+    <Float64 name="rotor_1" valueReference="26" description="rotor 1 actual speed (input_mode 2 with motor lag; starts at the hover speed)" causality="output" variability="continuous" initial="calculated" declaredType="rad/s"/>
+    <Float64 name="rotor_2" valueReference="27" description="rotor 2 actual speed" causality="output" variability="continuous" initial="calculated" declaredType="rad/s"/>
+    <Float64 name="rotor_3" valueReference="28" description="rotor 3 actual speed" causality="output" variability="continuous" initial="calculated" declaredType="rad/s"/>
+    <Float64 name="rotor_4" valueReference="29" description="rotor 4 actual speed" causality="output" variability="continuous" initial="calculated" declaredType="rad/s"/>
+    <Float64 name="m" valueReference="30" description="mass" causality="parameter" variability="tunable" initial="exact" declaredType="kg" start="2"/>
+    <Float64 name="g" valueReference="31" description="gravitational acceleration" causality="parameter" variability="tunable" initial="exact" declaredType="m/s2" start="9.81"/>
+    <Float64 name="Ix" valueReference="32" description="moment of inertia about x" causality="parameter" variability="tunable" initial="exact" declaredType="kg.m2" start="1.25"/>
+    <Float64 name="Iy" valueReference="33" description="moment of inertia about y" causality="parameter" variability="tunable" initial="exact" declaredType="kg.m2" start="1.25"/>
+    <Float64 name="Iz" valueReference="34" description="moment of inertia about z" causality="parameter" variability="tunable" initial="exact" declaredType="kg.m2" start="2.5"/>
+    <Float64 name="l" valueReference="35" description="arm length (rotor-speed mode mixer)" causality="parameter" variability="tunable" initial="exact" declaredType="m" start="0.25"/>
+    <Float64 name="k1" valueReference="36" description="translational drag on x" causality="parameter" variability="tunable" initial="exact" declaredType="N.s/m" start="0.012"/>
+    <Float64 name="k2" valueReference="37" description="translational drag on y" causality="parameter" variability="tunable" initial="exact" declaredType="N.s/m" start="0.012"/>
+    <Float64 name="k3" valueReference="38" description="translational drag on z" causality="parameter" variability="tunable" initial="exact" declaredType="N.s/m" start="0.012"/>
+    <Float64 name="k4" valueReference="39" description="rotational drag on roll" causality="parameter" variability="tunable" initial="exact" declaredType="N.m.s" start="0.011"/>
+    <Float64 name="k5" valueReference="40" description="rotational drag on pitch" causality="parameter" variability="tunable" initial="exact" declaredType="N.m.s" start="0.011"/>
+    <Float64 name="k6" valueReference="41" description="rotational drag on yaw" causality="parameter" variability="tunable" initial="exact" declaredType="N.m.s" start="0.011"/>
+    <Float64 name="C_T" valueReference="42" description="rotor thrust coefficient (not in the paper)" causality="parameter" variability="tunable" initial="exact" declaredType="N.s2" start="0.000008"/>
+    <Float64 name="C_M" valueReference="43" description="rotor drag-torque coefficient (not in the paper)" causality="parameter" variability="tunable" initial="exact" declaredType="N.m.s2" start="0.0000005"/>
     <Int32 name="input_mode" valueReference="44" description="1 thrust and torques (the paper&apos;s simulation), 2 rotor speeds through the X mixer" causality="parameter" variability="fixed" initial="exact" start="1"/>
-    <Float64 name="omega_min" valueReference="45" description="lowest rotor speed" causality="parameter" variability="tunable" initial="exact" unit="rad/s" start="0"/>
-    <Float64 name="omega_max" valueReference="46" description="highest rotor speed" causality="parameter" variability="tunable" initial="exact" unit="rad/s" start="1500"/>
-    <Float64 name="motor_tau" valueReference="47" description="first-order motor time constant (0: no lag)" causality="parameter" variability="tunable" initial="exact" unit="s" start="0"/>
-    <Float64 name="max_substep" valueReference="48" description="largest RK4 sub-step; a step h uses ceil(h/max_substep) equal sub-steps" causality="parameter" variability="tunable" initial="exact" unit="s" start="0.001"/>
-    <Float64 name="init.x" valueReference="49" description="initial position x" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
-    <Float64 name="init.y" valueReference="50" description="initial position y" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
-    <Float64 name="init.z" valueReference="51" description="initial position z (up)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
-    <Float64 name="init.phi" valueReference="52" description="initial roll" causality="parameter" variability="fixed" initial="exact" unit="rad" start="0"/>
-    <Float64 name="init.theta" valueReference="53" description="initial pitch" causality="parameter" variability="fixed" initial="exact" unit="rad" start="0"/>
-    <Float64 name="init.psi" valueReference="54" description="initial yaw" causality="parameter" variability="fixed" initial="exact" unit="rad" start="0"/>
-    <Float64 name="init.vx" valueReference="55" description="initial velocity dx/dt (world frame)" causality="parameter" variability="fixed" initial="exact" unit="m/s" start="0"/>
-    <Float64 name="init.vy" valueReference="56" description="initial velocity dy/dt (world frame)" causality="parameter" variability="fixed" initial="exact" unit="m/s" start="0"/>
-    <Float64 name="init.vz" valueReference="57" description="initial velocity dz/dt (world frame, up)" causality="parameter" variability="fixed" initial="exact" unit="m/s" start="0"/>
-    <Float64 name="init.phi_dot" valueReference="58" description="initial Euler-angle rate dphi/dt" causality="parameter" variability="fixed" initial="exact" unit="rad/s" start="0"/>
-    <Float64 name="init.theta_dot" valueReference="59" description="initial Euler-angle rate dtheta/dt" causality="parameter" variability="fixed" initial="exact" unit="rad/s" start="0"/>
-    <Float64 name="init.psi_dot" valueReference="60" description="initial Euler-angle rate dpsi/dt" causality="parameter" variability="fixed" initial="exact" unit="rad/s" start="0"/>
+    <Float64 name="omega_min" valueReference="45" description="lowest rotor speed" causality="parameter" variability="tunable" initial="exact" declaredType="rad/s" start="0"/>
+    <Float64 name="omega_max" valueReference="46" description="highest rotor speed" causality="parameter" variability="tunable" initial="exact" declaredType="rad/s" start="1500"/>
+    <Float64 name="motor_tau" valueReference="47" description="first-order motor time constant (0: no lag)" causality="parameter" variability="tunable" initial="exact" declaredType="s" start="0"/>
+    <Float64 name="max_substep" valueReference="48" description="largest RK4 sub-step; a step h uses ceil(h/max_substep) equal sub-steps" causality="parameter" variability="tunable" initial="exact" declaredType="s" start="0.001"/>
+    <Float64 name="init.x" valueReference="49" description="initial position x" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="0"/>
+    <Float64 name="init.y" valueReference="50" description="initial position y" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="0"/>
+    <Float64 name="init.z" valueReference="51" description="initial position z (up)" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="0"/>
+    <Float64 name="init.phi" valueReference="52" description="initial roll" causality="parameter" variability="fixed" initial="exact" declaredType="rad" start="0"/>
+    <Float64 name="init.theta" valueReference="53" description="initial pitch" causality="parameter" variability="fixed" initial="exact" declaredType="rad" start="0"/>
+    <Float64 name="init.psi" valueReference="54" description="initial yaw" causality="parameter" variability="fixed" initial="exact" declaredType="rad" start="0"/>
+    <Float64 name="init.vx" valueReference="55" description="initial velocity dx/dt (world frame)" causality="parameter" variability="fixed" initial="exact" declaredType="m/s" start="0"/>
+    <Float64 name="init.vy" valueReference="56" description="initial velocity dy/dt (world frame)" causality="parameter" variability="fixed" initial="exact" declaredType="m/s" start="0"/>
+    <Float64 name="init.vz" valueReference="57" description="initial velocity dz/dt (world frame, up)" causality="parameter" variability="fixed" initial="exact" declaredType="m/s" start="0"/>
+    <Float64 name="init.phi_dot" valueReference="58" description="initial Euler-angle rate dphi/dt" causality="parameter" variability="fixed" initial="exact" declaredType="rad/s" start="0"/>
+    <Float64 name="init.theta_dot" valueReference="59" description="initial Euler-angle rate dtheta/dt" causality="parameter" variability="fixed" initial="exact" declaredType="rad/s" start="0"/>
+    <Float64 name="init.psi_dot" valueReference="60" description="initial Euler-angle rate dpsi/dt" causality="parameter" variability="fixed" initial="exact" declaredType="rad/s" start="0"/>
     <Int32 name="max_substeps" valueReference="61" description="most RK4 sub-steps one fmi2DoStep may take, 1 to 250000: a step needing more (h &gt; max_substeps*max_substep) is refused with fmi2Error, so every call returns in bounded time" causality="parameter" variability="tunable" initial="exact" start="100000"/>
   </ModelVariables>
   <ModelStructure>

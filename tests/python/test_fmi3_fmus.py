@@ -101,19 +101,28 @@ def test_same_variables_as_fmi2_plus_time(fmus):
     assert md3.coSimulation.modelIdentifier == md2.coSimulation.modelIdentifier
     time, *rest = md3.modelVariables
     n = len(md2.modelVariables)
-    assert (time.name, time.type, time.causality, time.variability, time.unit, time.start) == \
+    assert (time.name, time.type, time.causality, time.variability, unit(time), time.start) == \
         ("time", "Float64", "independent", "continuous", "s", None)
     assert time.valueReference == n, "the first value reference after the table's"
     assert [v for v in md3.modelVariables if v.causality == "independent"] == [time]
     fmi3_type = {"Real": "Float64", "Integer": "Int32", "Boolean": "Boolean"}
 
     def described(v, type_):
-        return (v.name, v.valueReference, v.causality, v.variability, v.initial, v.unit, type_,
+        return (v.name, v.valueReference, v.causality, v.variability, v.initial, unit(v), type_,
                 v.start)
 
     assert [described(v, v.type) for v in rest] == \
         [described(v, fmi3_type[v.type]) for v in md2.modelVariables]
     assert {u.name for u in md3.unitDefinitions} == {u.name for u in md2.unitDefinitions} | {"s"}
+    # FMI 3.0's units come through one Float64Type per unit (the form rust-fmi's importer reads).
+    assert all(v.unit is None for v in md3.modelVariables)
+    assert {(t.name, t.unit) for t in md3.typeDefinitions} == \
+        {(u.name, u.name) for u in md3.unitDefinitions}
+
+
+def unit(v):
+    """A variable's unit: its own, else its declared type's (FMI 3.0 FMUs: the latter)."""
+    return v.unit if v.unit is not None else getattr(v.declaredType, "unit", None)
 
 
 def test_model_structure_is_fmi2s_in_value_references(fmus):

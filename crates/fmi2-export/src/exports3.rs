@@ -243,6 +243,10 @@ impl Instance {
     }
 }
 
+/// Why `fmi3GetNumberOfVariableDependencies` and `fmi3GetVariableDependencies` are refused.
+const DEPENDENCIES: &str =
+    "variable dependencies at run time (modelDescription.xml's ModelStructure has them)";
+
 /// `fmi3Instantiate*` for an interface the glue does not provide: logged through `logMessage`
 /// (when given), NULL.
 fn refuse_interface(
@@ -608,36 +612,6 @@ pub unsafe extern "C" fn fmi3SetBinary(
     }
 }
 
-pub unsafe extern "C" fn fmi3GetNumberOfVariableDependencies(
-    instance: fmi3Instance,
-    _valueReference: fmi3ValueReference,
-    _nDependencies: *mut usize,
-) -> fmi3Status {
-    // SAFETY: the master's FMI obligations on `instance`; the pointer is not accessed.
-    unsafe {
-        g(instance, &st::GET_NUMBER_OF_VARIABLE_DEPENDENCIES, |i| {
-            i.unsupported("variable dependencies at run time (modelDescription.xml's ModelStructure has them)")
-        })
-    }
-}
-
-pub unsafe extern "C" fn fmi3GetVariableDependencies(
-    instance: fmi3Instance,
-    _dependent: fmi3ValueReference,
-    _elementIndicesOfDependent: *mut usize,
-    _independents: *mut fmi3ValueReference,
-    _elementIndicesOfIndependents: *mut usize,
-    _dependencyKinds: *mut fmi3DependencyKind,
-    _nDependencies: usize,
-) -> fmi3Status {
-    // SAFETY: the master's FMI obligations on `instance`; the arrays are not accessed.
-    unsafe {
-        g(instance, &st::GET_VARIABLE_DEPENDENCIES, |i| {
-            i.unsupported("variable dependencies at run time (modelDescription.xml's ModelStructure has them)")
-        })
-    }
-}
-
 pub unsafe extern "C" fn fmi3GetFMUState(
     instance: fmi3Instance,
     FMUState: *mut fmi3FMUState,
@@ -708,60 +682,6 @@ pub unsafe extern "C" fn fmi3DeserializeFMUState(
     }
 }
 
-pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
-    instance: fmi3Instance,
-    _unknowns: *const fmi3ValueReference,
-    _nUnknowns: usize,
-    _knowns: *const fmi3ValueReference,
-    _nKnowns: usize,
-    _seed: *const fmi3Float64,
-    _nSeed: usize,
-    _sensitivity: *mut fmi3Float64,
-    _nSensitivity: usize,
-) -> fmi3Status {
-    // SAFETY: the master's FMI obligations on `instance`; the arrays are not accessed.
-    unsafe {
-        g(instance, &st::GET_DIRECTIONAL_DERIVATIVE, |i| {
-            i.unsupported("directional derivatives (providesDirectionalDerivatives=false)")
-        })
-    }
-}
-
-pub unsafe extern "C" fn fmi3GetAdjointDerivative(
-    instance: fmi3Instance,
-    _unknowns: *const fmi3ValueReference,
-    _nUnknowns: usize,
-    _knowns: *const fmi3ValueReference,
-    _nKnowns: usize,
-    _seed: *const fmi3Float64,
-    _nSeed: usize,
-    _sensitivity: *mut fmi3Float64,
-    _nSensitivity: usize,
-) -> fmi3Status {
-    // SAFETY: the master's FMI obligations on `instance`; the arrays are not accessed.
-    unsafe {
-        g(instance, &st::GET_ADJOINT_DERIVATIVE, |i| {
-            i.unsupported("adjoint derivatives (providesAdjointDerivatives=false)")
-        })
-    }
-}
-
-pub unsafe extern "C" fn fmi3GetOutputDerivatives(
-    instance: fmi3Instance,
-    _valueReferences: *const fmi3ValueReference,
-    _nValueReferences: usize,
-    _orders: *const fmi3Int32,
-    _values: *mut fmi3Float64,
-    _nValues: usize,
-) -> fmi3Status {
-    // SAFETY: the master's FMI obligations on `instance`; the arrays are not accessed.
-    unsafe {
-        g(instance, &st::GET_OUTPUT_DERIVATIVES, |i| {
-            i.unsupported("output derivatives (maxOutputDerivativeOrder=0)")
-        })
-    }
-}
-
 // Inlined into the exported symbol of `export_fmus!`: a per-step call.
 #[inline]
 pub unsafe extern "C" fn fmi3DoStep(
@@ -789,11 +709,13 @@ pub unsafe extern "C" fn fmi3DoStep(
     }
 }
 
-/// Functions of the modes and interfaces an instance of the glue never enters or provides
-/// (Event Mode, Configuration Mode, clocks, Model Exchange, Scheduled Execution): present, as
-/// FMI 3.0 requires, and refused by the state table in every state (logged, `fmi3Error`).
-macro_rules! never_allowed {
-    ($($name:ident ( $($arg:ident : $t:ty),* ) => $f:ident, $what:literal;)*) => {$(
+/// Functions of capabilities the FMUs do not declare, and of the modes and interfaces an
+/// instance of the glue never enters or provides (Event Mode, Configuration Mode, clocks, Model
+/// Exchange, Scheduled Execution): present, as FMI 3.0 requires; refused by the state table
+/// (the latter in every state) or, where the table allows the call, by the body (logged,
+/// `fmi3Error`).
+macro_rules! unsupported {
+    ($($name:ident ( $($arg:ident : $t:ty),* ) => $f:ident, $what:expr;)*) => {$(
         pub unsafe extern "C" fn $name(instance: fmi3Instance, $($arg: $t),*) -> fmi3Status {
             // SAFETY: the master's FMI obligations on `instance`; the other arguments are not
             // accessed.
@@ -802,7 +724,24 @@ macro_rules! never_allowed {
     )*};
 }
 
-never_allowed! {
+unsupported! {
+    fmi3GetNumberOfVariableDependencies(_valueReference: fmi3ValueReference, _n: *mut usize)
+        => GET_NUMBER_OF_VARIABLE_DEPENDENCIES, DEPENDENCIES;
+    fmi3GetVariableDependencies(_dependent: fmi3ValueReference,
+        _elementIndicesOfDependent: *mut usize, _independents: *mut fmi3ValueReference,
+        _elementIndicesOfIndependents: *mut usize, _dependencyKinds: *mut fmi3DependencyKind,
+        _nDependencies: usize) => GET_VARIABLE_DEPENDENCIES, DEPENDENCIES;
+    fmi3GetDirectionalDerivative(_unknowns: *const fmi3ValueReference, _nUnknowns: usize,
+        _knowns: *const fmi3ValueReference, _nKnowns: usize, _seed: *const fmi3Float64,
+        _nSeed: usize, _sensitivity: *mut fmi3Float64, _nSensitivity: usize)
+        => GET_DIRECTIONAL_DERIVATIVE, "directional derivatives (providesDirectionalDerivatives=false)";
+    fmi3GetAdjointDerivative(_unknowns: *const fmi3ValueReference, _nUnknowns: usize,
+        _knowns: *const fmi3ValueReference, _nKnowns: usize, _seed: *const fmi3Float64,
+        _nSeed: usize, _sensitivity: *mut fmi3Float64, _nSensitivity: usize)
+        => GET_ADJOINT_DERIVATIVE, "adjoint derivatives (providesAdjointDerivatives=false)";
+    fmi3GetOutputDerivatives(_valueReferences: *const fmi3ValueReference, _nValueReferences: usize,
+        _orders: *const fmi3Int32, _values: *mut fmi3Float64, _nValues: usize)
+        => GET_OUTPUT_DERIVATIVES, "output derivatives (maxOutputDerivativeOrder=0)";
     fmi3EnterEventMode() => ENTER_EVENT_MODE, "Event Mode";
     fmi3EnterStepMode() => ENTER_STEP_MODE, "Event Mode";
     fmi3EnterConfigurationMode() => ENTER_CONFIGURATION_MODE, "structural parameters";

@@ -88,6 +88,14 @@ mod generate {
             units.insert(at, TIME_UNIT);
         }
         unit_definitions(&mut x, &units)?;
+        // Units reach the variables through a type per unit (`declaredType`), as the Reference
+        // FMUs write them, rather than a `unit` attribute on each variable: both are FMI 3.0, and
+        // rust-fmi's importer (the `fmi` crate, 0.8) refuses the attribute form.
+        x.start("TypeDefinitions", &[])?;
+        for u in &units {
+            x.empty("Float64Type", &[("name", u), ("unit", u)])?;
+        }
+        x.end("TypeDefinitions")?;
         log_categories(&mut x, "fmi3")?;
         default_experiment(&mut x)?;
 
@@ -101,14 +109,18 @@ mod generate {
                 ("causality", "independent"),
                 ("variability", "continuous"),
                 ("description", "Simulation time"),
-                ("unit", TIME_UNIT),
+                ("declaredType", TIME_UNIT),
             ],
         )?;
         for v in vars {
             let vr = v.vr.to_string();
             let start = start_value(v, &default);
             let mut attrs = variable_attributes(v, &vr);
-            attrs.extend(type_attributes(v, &start));
+            attrs.extend(
+                type_attributes(v, &start)
+                    .into_iter()
+                    .map(|(k, val)| (if k == "unit" { "declaredType" } else { k }, val)),
+            );
             x.empty(type_element(&v.access), &attrs)?;
         }
         x.end("ModelVariables")?;
@@ -201,10 +213,11 @@ mod tests {
             ("valueReference", "11"),
             ("causality", "independent"),
             ("variability", "continuous"),
-            ("unit", "s"),
+            ("declaredType", "s"),
         ] {
             assert_eq!(attrs[k], v, "{k}");
         }
+        assert!(!attrs.contains_key("unit"), "units come through the types");
         assert!(!attrs.contains_key("start") && !attrs.contains_key("initial"));
         // Its unit is declared although the table has no "s"; log categories name fmi3.
         let units: Vec<&str> = find(&els, "Unit")
@@ -212,6 +225,12 @@ mod tests {
             .map(|a| a["name"].as_str())
             .collect();
         assert_eq!(units, ["1", "m", "m/s", "s"]);
+        // One Float64Type per unit, named after it, carrying it.
+        let types: Vec<(&str, &str)> = find(&els, "Float64Type")
+            .iter()
+            .map(|a| (a["name"].as_str(), a["unit"].as_str()))
+            .collect();
+        assert_eq!(types, [("1", "1"), ("m", "m"), ("m/s", "m/s"), ("s", "s")]);
         let cats = find(&els, "Category");
         assert!(cats
             .iter()
@@ -227,7 +246,7 @@ mod tests {
         assert_eq!(floats.len(), 1 + 7, "time and the table's Reals");
         let u = floats[1];
         assert_eq!(
-            (&*u["name"], &*u["causality"], &*u["start"], &*u["unit"]),
+            (&*u["name"], &*u["causality"], &*u["start"], &*u["declaredType"]),
             ("u", "input", "1", "m/s")
         );
         assert!(!u.contains_key("initial"));
@@ -288,6 +307,6 @@ mod tests {
         let echo = elements(&model_description3::<Echo>().unwrap());
         let deps: Vec<&str> = structure(&echo, "Output").iter().map(|o| o.1).collect();
         assert_eq!(deps, ["0", "1", "2"]);
-        assert!(find(&echo, "Int32").iter().all(|v| !v.contains_key("unit")));
+        assert!(find(&echo, "Int32").iter().all(|v| !v.contains_key("declaredType")));
     }
 }
