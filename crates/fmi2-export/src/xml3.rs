@@ -246,7 +246,12 @@ mod tests {
         assert_eq!(floats.len(), 1 + 7, "time and the table's Reals");
         let u = floats[1];
         assert_eq!(
-            (&*u["name"], &*u["causality"], &*u["start"], &*u["declaredType"]),
+            (
+                &*u["name"],
+                &*u["causality"],
+                &*u["start"],
+                &*u["declaredType"]
+            ),
             ("u", "input", "1", "m/s")
         );
         assert!(!u.contains_key("initial"));
@@ -307,6 +312,8 @@ mod tests {
         let echo = elements(&model_description3::<Echo>().unwrap());
         let deps: Vec<&str> = structure(&echo, "Output").iter().map(|o| o.1).collect();
         assert_eq!(deps, ["0", "1", "2"]);
-        assert!(find(&echo, "Int32").iter().all(|v| !v.contains_key("declaredType")));
+        assert!(find(&echo, "Int32")
+            .iter()
+            .all(|v| !v.contains_key("declaredType")));
     }
 }
