@@ -37,16 +37,9 @@ fn run(route: &str, steps: usize) {
 }
 
 fn main() {
-    let args: Vec<String> = std::env::args()
-        .skip(1)
-        .filter(|a| a != "--bench")
+    let smoke: Vec<String> = LAWS
+        .iter()
+        .map(|(_, l)| format!("loop_container/{l}"))
         .collect();
-    match args.as_slice() {
-        [route, steps] => run(route, steps.parse().expect("steps: a count")),
-        _ => {
-            for (_, l) in LAWS {
-                run(&format!("loop_container/{l}"), 20);
-            }
-        }
-    }
+    bench_main(run, &smoke);
 }

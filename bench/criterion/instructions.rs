@@ -118,20 +118,13 @@ fn run(route: &str, steps: usize) {
 }
 
 fn main() {
-    let args: Vec<String> = std::env::args()
-        .skip(1)
-        .filter(|a| a != "--bench")
+    let mut smoke: Vec<String> = LAWS
+        .iter()
+        .flat_map(|(_, l)| {
+            ["loop_core", "loop_fmi", "controller_core", "controller_fmi"]
+                .map(|r| format!("{r}/{l}"))
+        })
         .collect();
-    match args.as_slice() {
-        [route, steps] => run(route, steps.parse().expect("steps: a count")),
-        _ => {
-            for (_, l) in LAWS {
-                for r in ["loop_core", "loop_fmi", "controller_core", "controller_fmi"] {
-                    run(&format!("{r}/{l}"), 20);
-                }
-            }
-            run("plant_core", 20);
-            run("plant_fmi", 20);
-        }
-    }
+    smoke.extend(["plant_core".to_owned(), "plant_fmi".to_owned()]);
+    bench_main(run, &smoke);
 }

@@ -21,6 +21,21 @@ pub const OK: fmi2Status = fmi2Status::fmi2OK;
 mod names;
 pub use names::*;
 
+/// The `main` of the benchmarks counted under callgrind (`instructions.rs`, `container.rs`):
+/// `<route> <steps>` runs one route (bench/native.sh, one callgrind run each); no arguments (as
+/// `cargo test --benches` runs it) runs every route of `smoke` for 20 steps. Cargo's `--bench`
+/// flag is ignored.
+pub fn bench_main(run: impl Fn(&str, usize), smoke: &[String]) {
+    let args: Vec<String> = std::env::args()
+        .skip(1)
+        .filter(|a| a != "--bench")
+        .collect();
+    match args.as_slice() {
+        [route, steps] => run(route, steps.parse().expect("steps: a count")),
+        _ => smoke.iter().for_each(|r| run(r, 20)),
+    }
+}
+
 /// The value reference of `name` in model `M`.
 pub fn vr<M: Model>(name: &str) -> u32 {
     match M::variables().iter().find(|v| v.name == name) {
