@@ -79,7 +79,14 @@ fn links() -> Vec<(&'static str, String, &'static str, String)> {
 
 /// One co-simulation instance, of either FMI version, as the master uses it.
 trait Slave {
-    fn vr(&self, name: &str) -> Result<u32, String>;
+    /// The FMU's variables by name, as the importer read them from its modelDescription.xml.
+    fn names(&self) -> &BTreeMap<String, u32>;
+    fn vr(&self, name: &str) -> Result<u32, String> {
+        self.names()
+            .get(name)
+            .copied()
+            .ok_or_else(|| format!("no variable {name}"))
+    }
     fn get(&mut self, vr: u32) -> Result<f64, String>;
     fn set(&mut self, vr: u32, v: f64) -> Result<(), String>;
     fn step(&mut self, t: f64) -> Result<(), String>;
@@ -119,11 +126,8 @@ impl Fmu2 {
 }
 
 impl Slave for Fmu2 {
-    fn vr(&self, name: &str) -> Result<u32, String> {
-        self.names
-            .get(name)
-            .copied()
-            .ok_or_else(|| format!("no variable {name}"))
+    fn names(&self) -> &BTreeMap<String, u32> {
+        &self.names
     }
     fn get(&mut self, vr: u32) -> Result<f64, String> {
         let mut v = [0.0];
@@ -178,11 +182,8 @@ impl Fmu3 {
 }
 
 impl Slave for Fmu3 {
-    fn vr(&self, name: &str) -> Result<u32, String> {
-        self.names
-            .get(name)
-            .copied()
-            .ok_or_else(|| format!("no variable {name}"))
+    fn names(&self) -> &BTreeMap<String, u32> {
+        &self.names
     }
     fn get(&mut self, vr: u32) -> Result<f64, String> {
         let mut v = [0.0];
