@@ -1,4 +1,7 @@
-//! `fuzz-fmi`: a stable-toolchain fuzzer over the exported FMI 2.0 C API (the crate `fuzz/`).
+//! `fuzz-fmi`: a stable-toolchain fuzzer over the exported FMI 2.0 and FMI 3.0 C APIs (the crate
+//! `fuzz/`). The FMI 3.0 ops (`lifecycle3`, `call3`) make instances with
+//! `fmi3InstantiateCoSimulation` and call `fmi3*` functions on any instance: both APIs sit on
+//! one instance type, so each reaches the states the other leaves.
 //!
 //! Each input is a byte string that the [`arbitrary`] crate turns into a sequence of FMI calls
 //! on every model of the library (the shipped ones and the test models): instantiation with good
@@ -32,12 +35,30 @@ use std::time::{Duration, Instant};
 
 use arbitrary::{Result as ArbResult, Unstructured};
 use quadrotor_fmu::c_api::*;
+use quadrotor_fmu::c_api3::*;
 use quadrotor_fmu::fmi::model::{Access, Model};
 use quadrotor_fmu::fmi::registry::all_models;
 use quadrotor_fmu::fmi::test_models::{Echo, Integrator};
 use quadrotor_fmu::fmi::testing::TestLogger;
 use quadrotor_fmu::fmi::types::*;
+use quadrotor_fmu::fmi::types3::{fmi3FMUState, fmi3LogMessageCallback, fmi3Status};
 use quadrotor_fmu::models::{Controller, Plant, Scenario, Sensor};
+
+/// FMI 3.0's logger for the harness's FMI 3.0 instances: the message is read to its end (a
+/// string the FMU got wrong would show up under the sanitizer-free oracle as a crash here).
+unsafe extern "C" fn log3(
+    _env: *mut std::ffi::c_void,
+    _status: fmi3Status,
+    category: *const c_char,
+    message: *const c_char,
+) {
+    // SAFETY: FMI 3.0 passes NUL-terminated strings that live for the call.
+    let n = unsafe {
+        std::ffi::CStr::from_ptr(category).to_bytes().len()
+            + std::ffi::CStr::from_ptr(message).to_bytes().len()
+    };
+    std::hint::black_box(n);
+}
 
 /// What the harness knows of a model: its GUID and its variables' value references and types.
 struct ModelInfo {
@@ -1141,8 +1162,263 @@ impl Harness<'_> {
         Ok(())
     }
 
+    /// [`Harness::status`] for an FMI 3.0 call (its status as FMI 2.0's of the same number).
+    fn status3(&mut self, name: &'static str, f: impl FnOnce() -> fmi3Status) -> fmi3Status {
+        let mut out = fmi3Status::fmi3OK;
+        self.status(name, || {
+            out = f();
+            match out {
+                fmi3Status::fmi3OK => fmi2Status::fmi2OK,
+                fmi3Status::fmi3Warning => fmi2Status::fmi2Warning,
+                fmi3Status::fmi3Discard => fmi2Status::fmi2Discard,
+                fmi3Status::fmi3Error => fmi2Status::fmi2Error,
+                fmi3Status::fmi3Fatal => fmi2Status::fmi2Fatal,
+            }
+        });
+        out
+    }
+
+    /// An FMI 3.0 instance (good or bad token, Event Mode asked for, with or without a logger),
+    /// initialised or not. It joins the slots: every op, FMI 2.0's too, may then drive it (one
+    /// instance type behind both APIs), as the FMI 3.0 ops drive the FMI 2.0-made ones.
+    fn lifecycle3(&mut self, u: &mut Unstructured) -> ArbResult<()> {
+        let model = u.choose_index(self.models.len())?;
+        let bogus = CString::new("{00000000-0000-0000-0000-000000000000}").unwrap_or_default();
+        let token = match u.int_in_range(0u8..=9)? {
+            0 => std::ptr::null(),
+            1 => bogus.as_ptr(),
+            _ => self.models[model].guid.as_ptr(),
+        };
+        let event_mode = u8::from(u.ratio(1, 10)?);
+        let logger: fmi3LogMessageCallback = if u.ratio(1, 4)? { None } else { Some(log3) };
+        let logging = u8::from(u.arbitrary::<bool>()?);
+        self.current_model = model;
+        self.current_slot = None;
+        // SAFETY: every pointer passed is NULL or valid (the token and name NUL-terminated);
+        // no intermediate-update callback; the logger ignores its environment.
+        let c = self.call("fmi3InstantiateCoSimulation", || unsafe {
+            fmi3InstantiateCoSimulation(
+                c"fuzz3".as_ptr(),
+                token,
+                std::ptr::null(),
+                0,
+                logging,
+                event_mode,
+                0,
+                std::ptr::null(),
+                0,
+                std::ptr::null_mut(),
+                logger,
+                None,
+            )
+        });
+        let good = token == self.models[model].guid.as_ptr() && event_mode == 0;
+        assert_eq!(
+            !c.is_null(),
+            good,
+            "fmi3InstantiateCoSimulation: token {good}"
+        );
+        if c.is_null() {
+            self.stats
+                .coverage
+                .insert((model, "fmi3InstantiateCoSimulation", -1, String::new()));
+            return Ok(());
+        }
+        let mut t = 0.0;
+        if u.ratio(3, 4)? {
+            let start = if u.ratio(1, 4)? { special_f64(u)? } else { 0.0 };
+            // SAFETY: `c` is live.
+            let s = self.status3("fmi3EnterInitializationMode", || unsafe {
+                fmi3EnterInitializationMode(c, 0, 0.0, start, 0, 0.0)
+            });
+            // SAFETY: `c` is live.
+            self.status3("fmi3ExitInitializationMode", || unsafe {
+                fmi3ExitInitializationMode(c)
+            });
+            if s == fmi3Status::fmi3OK {
+                t = start;
+            }
+        }
+        if self.slots.len() >= MAX_SLOTS {
+            let old = self.slots.swap_remove(0);
+            self.free(old);
+        }
+        let log = TestLogger::new();
+        let callbacks = Box::new(log.callbacks());
+        self.slots.push(Slot {
+            c,
+            model,
+            log,
+            _callbacks: callbacks,
+            t,
+        });
+        Ok(())
+    }
+
+    /// One FMI 3.0 call with drawn arguments on any instance.
+    fn call3(&mut self, u: &mut Unstructured) -> ArbResult<()> {
+        let Some(i) = self.slot(u)? else {
+            return Ok(());
+        };
+        let (c, m) = (self.slots[i].c, self.slots[i].model);
+        let time_vr = self.models[m].n_vars;
+        match u.int_in_range(0u8..=11)? {
+            0 | 1 => {
+                let mut vr = self.vrs(u, m, &self.models[m].reals)?;
+                if u.ratio(1, 4)? {
+                    vr.push(time_vr);
+                }
+                let n = vr.len();
+                let nv = if u.ratio(1, 10)? { n + 1 } else { n };
+                let mut out = vec![f64::MIN; nv];
+                let null = u.ratio(1, 20)?;
+                let op = mut_ptr_or_null(&mut out, null);
+                // SAFETY: `vr` holds `n` values, `out` `nv` >= n (or NULL); `c` is live.
+                let s = self.status3("fmi3GetFloat64", || unsafe {
+                    fmi3GetFloat64(c, vr.as_ptr(), n, op, nv)
+                });
+                if s == fmi3Status::fmi3OK {
+                    for (r, v) in vr.iter().zip(&out) {
+                        assert!(
+                            v.is_finite(),
+                            "fmi3GetFloat64 returned OK with vr {r} = {v}"
+                        );
+                    }
+                }
+            }
+            2 | 3 => {
+                let mut vr = self.vrs(u, m, &self.models[m].reals)?;
+                if u.ratio(1, 10)? {
+                    vr.push(time_vr);
+                }
+                let v: Vec<f64> = (0..vr.len())
+                    .map(|_| special_f64(u))
+                    .collect::<ArbResult<_>>()?;
+                // SAFETY: both arrays hold `vr.len()` values; `c` is live.
+                self.status3("fmi3SetFloat64", || unsafe {
+                    fmi3SetFloat64(c, vr.as_ptr(), vr.len(), v.as_ptr(), v.len())
+                });
+            }
+            4 => {
+                let vr = self.vrs(u, m, &self.models[m].integers)?;
+                let v: Vec<i32> = (0..vr.len())
+                    .map(|_| special_i32(u))
+                    .collect::<ArbResult<_>>()?;
+                let mut out = vec![0i32; vr.len()];
+                // SAFETY: every array holds `vr.len()` values; `c` is live.
+                unsafe {
+                    if u.arbitrary()? {
+                        self.status3("fmi3SetInt32", || {
+                            fmi3SetInt32(c, vr.as_ptr(), vr.len(), v.as_ptr(), v.len())
+                        });
+                    } else {
+                        self.status3("fmi3GetInt32", || {
+                            fmi3GetInt32(c, vr.as_ptr(), vr.len(), out.as_mut_ptr(), out.len())
+                        });
+                    }
+                }
+            }
+            5 => {
+                let vr = self.vrs(u, m, &self.models[m].booleans)?;
+                // Any byte as a C bool in; only false/true written out.
+                let bytes: Vec<u8> = (0..vr.len())
+                    .map(|_| u.arbitrary())
+                    .collect::<ArbResult<_>>()?;
+                let mut out = vec![false; vr.len()];
+                // SAFETY: every array holds `vr.len()` values; `c` is live.
+                unsafe {
+                    if u.arbitrary()? {
+                        self.status3("fmi3SetBoolean", || {
+                            fmi3SetBoolean(c, vr.as_ptr(), vr.len(), bytes.as_ptr(), bytes.len())
+                        });
+                    } else {
+                        self.status3("fmi3GetBoolean", || {
+                            fmi3GetBoolean(c, vr.as_ptr(), vr.len(), out.as_mut_ptr(), out.len())
+                        });
+                    }
+                }
+            }
+            6 | 7 => {
+                let h = step_size(u)?;
+                let t = match u.int_in_range(0u8..=7)? {
+                    0..=5 => self.slots[i].t,
+                    6 => self.slots[i].t + h,
+                    _ => special_f64(u)?,
+                };
+                let null_last = u.ratio(1, 20)?;
+                let (mut e, mut term, mut early, mut last) = (true, true, true, f64::NAN);
+                let lp: *mut f64 = if null_last {
+                    std::ptr::null_mut()
+                } else {
+                    &mut last
+                };
+                // SAFETY: the out-pointers are valid or NULL; `c` is live.
+                let s = self.status3("fmi3DoStep", || unsafe {
+                    fmi3DoStep(c, t, h, 0, &mut e, &mut term, &mut early, lp)
+                });
+                if s == fmi3Status::fmi3OK {
+                    assert!(
+                        !e && !term && !early && last.is_finite(),
+                        "fmi3DoStep outputs"
+                    );
+                    self.slots[i].t = t + h;
+                }
+            }
+            8 => {
+                // SAFETY: `c` is live; the other calls take no pointer.
+                let (name, s) = unsafe {
+                    match u.int_in_range(0u8..=5)? {
+                        0 => ("fmi3Terminate", fmi3Terminate(c)),
+                        1 => ("fmi3Reset", fmi3Reset(c)),
+                        2 => ("fmi3ExitInitializationMode", fmi3ExitInitializationMode(c)),
+                        3 => {
+                            let start = special_f64(u)?;
+                            (
+                                "fmi3EnterInitializationMode",
+                                fmi3EnterInitializationMode(c, 1, 1e-6, start, 0, 0.0),
+                            )
+                        }
+                        4 => ("fmi3EnterEventMode", fmi3EnterEventMode(c)),
+                        _ => ("fmi3SetTime", fmi3SetTime(c, 1.0)),
+                    }
+                };
+                self.status3(name, || s);
+                if name == "fmi3Reset" && s == fmi3Status::fmi3OK {
+                    self.slots[i].t = 0.0;
+                }
+            }
+            9 => {
+                let vr = self.vrs(u, m, &[])?;
+                let mut x = vec![0.0f32; vr.len()];
+                // SAFETY: arrays of `vr.len()`; `c` is live.
+                self.status3("fmi3GetFloat32", || unsafe {
+                    fmi3GetFloat32(c, vr.as_ptr(), vr.len(), x.as_mut_ptr(), x.len())
+                });
+            }
+            10 => {
+                let mut st: fmi3FMUState = std::ptr::null_mut();
+                // SAFETY: `c` is live; `st` a fresh slot.
+                let s = self.status3("fmi3GetFMUState", || unsafe { fmi3GetFMUState(c, &mut st) });
+                if s == fmi3Status::fmi3OK {
+                    assert!(!st.is_null());
+                    self.keep_state(st);
+                }
+            }
+            _ => {
+                if !self.states.is_empty() {
+                    let st = self.states[u.choose_index(self.states.len())?];
+                    // SAFETY: `c` and `st` are live.
+                    self.status3("fmi3SetFMUState", || unsafe { fmi3SetFMUState(c, st) });
+                }
+            }
+        }
+        Ok(())
+    }
+
     fn op(&mut self, u: &mut Unstructured) -> ArbResult<()> {
-        match u.int_in_range(0u8..=20)? {
+        match u.int_in_range(0u8..=23)? {
+            21 => self.lifecycle3(u),
+            22 | 23 => self.call3(u),
             0 => self.instantiate(u),
             1 | 2 => self.lifecycle(u),
             3 | 4 => self.get_real(u),
