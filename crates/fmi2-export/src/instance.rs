@@ -717,6 +717,14 @@ impl<M: Model> Slave for ModelSlave<M> {
                 ),
             );
         }
+        // The step's end must be finite too: finite `t` and `h` can overflow the FMU time to ∞
+        // (t = 1e300, h = f64::MAX; found by the fuzzer through fmi3DoStep). Same test as above.
+        if (t + h) * 0.0 != 0.0 {
+            return step_refused(
+                ctx,
+                format_args!("the step from {t} by {h} ends past the largest finite time"),
+            );
+        }
         if ctx.stale {
             let s = self.refresh_outputs(ctx);
             if s != Status::Ok {

@@ -452,3 +452,33 @@ fn null_arguments_are_errors_not_crashes() {
         fmi3FreeInstance(core::ptr::null_mut());
     }
 }
+
+#[test]
+fn a_step_whose_end_overflows_the_time_is_refused_in_both_apis() {
+    // Found by the fuzzer: fmi3DoStep(1e300, f64::MAX) returned OK with lastSuccessfulTime = inf.
+    let mut f = Fmu3::new::<Integrator>();
+    unsafe {
+        assert_eq!(fmi3EnterInitializationMode(f.c, 0, 0.0, 1e300, 0, 0.0), OK3);
+        assert_eq!(fmi3ExitInitializationMode(f.c), OK3);
+    }
+    let (s, _, _) = f.step(1e300, f64::MAX);
+    assert_eq!(s, ERR3);
+    assert!(
+        f.messages().contains("ends past the largest finite time"),
+        "{}",
+        f.messages()
+    );
+    let mut f2 = Fmu::new::<Integrator>();
+    unsafe {
+        assert_eq!(
+            fmi2SetupExperiment(f2.c, fmi2False, 0.0, 1e300, fmi2False, 0.0),
+            OK
+        );
+        assert_eq!(fmi2EnterInitializationMode(f2.c), OK);
+        assert_eq!(fmi2ExitInitializationMode(f2.c), OK);
+        assert_eq!(
+            fmi2DoStep(f2.c, 1e300, f64::MAX, fmi2True),
+            fmi2Status::fmi2Error
+        );
+    }
+}
