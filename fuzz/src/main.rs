@@ -1359,7 +1359,8 @@ impl Harness<'_> {
                 if s == fmi3Status::fmi3OK {
                     assert!(
                         !e && !term && !early && last.is_finite(),
-                        "fmi3DoStep outputs"
+                        "fmi3DoStep({t}, {h}) returned OK with eventHandlingNeeded {e}, \
+                         terminateSimulation {term}, earlyReturn {early}, lastSuccessfulTime {last}"
                     );
                     self.slots[i].t = t + h;
                 }
