@@ -456,7 +456,7 @@ fn null_arguments_are_errors_not_crashes() {
 #[test]
 fn a_step_whose_end_overflows_the_time_is_refused_in_both_apis() {
     // Found by the fuzzer: fmi3DoStep(1e300, f64::MAX) returned OK with lastSuccessfulTime = inf.
-    let mut f = Fmu3::new::<Integrator>();
+    let f = Fmu3::new::<Integrator>();
     unsafe {
         assert_eq!(fmi3EnterInitializationMode(f.c, 0, 0.0, 1e300, 0, 0.0), OK3);
         assert_eq!(fmi3ExitInitializationMode(f.c), OK3);
@@ -468,7 +468,7 @@ fn a_step_whose_end_overflows_the_time_is_refused_in_both_apis() {
         "{}",
         f.messages()
     );
-    let mut f2 = Fmu::new::<Integrator>();
+    let f2 = Fmu::new::<Integrator>();
     unsafe {
         assert_eq!(
             fmi2SetupExperiment(f2.c, fmi2False, 0.0, 1e300, fmi2False, 0.0),
