@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription fmiVersion="2.0" modelName="QuadrotorPlant" guid="{3f9a7b1c-2d4e-4f60-8a1b-9c8d7e6f5a4b}" description="Quadrotor Newton-Euler model (z up) with drag, disturbance inputs and an optional X-configuration rotor mixer" author="Quadrotor FMU developers" version="0.1.0" copyright="Copyright (c) Quadrotor FMU developers" license="MIT OR Apache-2.0" generationTool="quadrotor-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="QuadrotorPlant" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="QuadrotorPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -244,26 +245,92 @@
     <ScalarVariable name="max_substeps" valueReference="61" description="most RK4 sub-steps one fmi2DoStep may take, 1 to 250000: a step needing more (h &gt; max_substeps*max_substep) is refused with fmi2Error, so every call returns in bounded time" causality="parameter" variability="tunable" initial="exact">
       <Integer start="100000"/>
     </ScalarVariable>
+    <ScalarVariable name="der(x)" valueReference="62" description="time derivative of x (Model Exchange)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="15"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(y)" valueReference="63" description="time derivative of y (Model Exchange)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="16"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(z)" valueReference="64" description="time derivative of z (Model Exchange)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="17"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(phi)" valueReference="65" description="time derivative of phi (Model Exchange)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="18"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(theta)" valueReference="66" description="time derivative of theta (Model Exchange)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="19"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(psi)" valueReference="67" description="time derivative of psi (Model Exchange)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="20"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(vx)" valueReference="68" description="time derivative of vx (Model Exchange)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="21"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(vy)" valueReference="69" description="time derivative of vy (Model Exchange)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="22"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(vz)" valueReference="70" description="time derivative of vz (Model Exchange)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="23"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(phi_dot)" valueReference="71" description="time derivative of phi_dot (Model Exchange)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="24"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(theta_dot)" valueReference="72" description="time derivative of theta_dot (Model Exchange)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="25"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(psi_dot)" valueReference="73" description="time derivative of psi_dot (Model Exchange)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="26"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(rotor_1)" valueReference="74" description="time derivative of rotor_1 (Model Exchange)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="27"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(rotor_2)" valueReference="75" description="time derivative of rotor_2 (Model Exchange)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="28"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(rotor_3)" valueReference="76" description="time derivative of rotor_3 (Model Exchange)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="29"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(rotor_4)" valueReference="77" description="time derivative of rotor_4 (Model Exchange)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="30"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="15" dependencies=""/>
-      <Unknown index="16" dependencies=""/>
-      <Unknown index="17" dependencies=""/>
-      <Unknown index="18" dependencies=""/>
-      <Unknown index="19" dependencies=""/>
-      <Unknown index="20" dependencies=""/>
-      <Unknown index="21" dependencies=""/>
-      <Unknown index="22" dependencies=""/>
-      <Unknown index="23" dependencies=""/>
-      <Unknown index="24" dependencies=""/>
-      <Unknown index="25" dependencies=""/>
-      <Unknown index="26" dependencies=""/>
-      <Unknown index="27" dependencies=""/>
-      <Unknown index="28" dependencies=""/>
-      <Unknown index="29" dependencies=""/>
-      <Unknown index="30" dependencies=""/>
+      <Unknown index="15" dependencies="15"/>
+      <Unknown index="16" dependencies="16"/>
+      <Unknown index="17" dependencies="17"/>
+      <Unknown index="18" dependencies="18"/>
+      <Unknown index="19" dependencies="19"/>
+      <Unknown index="20" dependencies="20"/>
+      <Unknown index="21" dependencies="21"/>
+      <Unknown index="22" dependencies="22"/>
+      <Unknown index="23" dependencies="23"/>
+      <Unknown index="24" dependencies="24"/>
+      <Unknown index="25" dependencies="25"/>
+      <Unknown index="26" dependencies="26"/>
+      <Unknown index="27" dependencies="27"/>
+      <Unknown index="28" dependencies="28"/>
+      <Unknown index="29" dependencies="29"/>
+      <Unknown index="30" dependencies="30"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="63" dependencies="21"/>
+      <Unknown index="64" dependencies="22"/>
+      <Unknown index="65" dependencies="23"/>
+      <Unknown index="66" dependencies="24"/>
+      <Unknown index="67" dependencies="25"/>
+      <Unknown index="68" dependencies="26"/>
+      <Unknown index="69" dependencies="1 5 6 7 8 9 18 19 20 21 27 28 29 30"/>
+      <Unknown index="70" dependencies="1 5 6 7 8 10 18 19 20 22 27 28 29 30"/>
+      <Unknown index="71" dependencies="1 5 6 7 8 11 18 19 23 27 28 29 30"/>
+      <Unknown index="72" dependencies="2 5 6 7 8 12 24 25 26 27 28 29 30"/>
+      <Unknown index="73" dependencies="3 5 6 7 8 13 24 25 26 27 28 29 30"/>
+      <Unknown index="74" dependencies="4 5 6 7 8 14 24 25 26 27 28 29 30"/>
+      <Unknown index="75" dependencies="5 27"/>
+      <Unknown index="76" dependencies="6 28"/>
+      <Unknown index="77" dependencies="7 29"/>
+      <Unknown index="78" dependencies="8 30"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="15" dependencies="50"/>
       <Unknown index="16" dependencies="51"/>
@@ -281,6 +348,22 @@
       <Unknown index="28" dependencies="31 32 43 46 47"/>
       <Unknown index="29" dependencies="31 32 43 46 47"/>
       <Unknown index="30" dependencies="31 32 43 46 47"/>
+      <Unknown index="63" dependencies="56"/>
+      <Unknown index="64" dependencies="57"/>
+      <Unknown index="65" dependencies="58"/>
+      <Unknown index="66" dependencies="59"/>
+      <Unknown index="67" dependencies="60"/>
+      <Unknown index="68" dependencies="61"/>
+      <Unknown index="69" dependencies="1 5 6 7 8 9 31 32 37 43 45 46 47 48 53 54 55 56"/>
+      <Unknown index="70" dependencies="1 5 6 7 8 10 31 32 38 43 45 46 47 48 53 54 55 57"/>
+      <Unknown index="71" dependencies="1 5 6 7 8 11 31 32 39 43 45 46 47 48 53 54 58"/>
+      <Unknown index="72" dependencies="1 2 5 6 7 8 12 31 32 33 34 35 36 40 43 44 45 46 47 48 59 60 61"/>
+      <Unknown index="73" dependencies="1 3 5 6 7 8 13 31 32 33 34 35 36 41 43 44 45 46 47 48 59 60 61"/>
+      <Unknown index="74" dependencies="1 4 5 6 7 8 14 31 32 33 34 35 36 42 43 44 45 46 47 48 59 60 61"/>
+      <Unknown index="75" dependencies="1 5 6 7 8 31 32 43 45 46 47 48"/>
+      <Unknown index="76" dependencies="1 5 6 7 8 31 32 43 45 46 47 48"/>
+      <Unknown index="77" dependencies="1 5 6 7 8 31 32 43 45 46 47 48"/>
+      <Unknown index="78" dependencies="1 5 6 7 8 31 32 43 45 46 47 48"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -75,7 +75,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="40" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="62" causality="independent" variability="continuous" description="Simulation time" declaredType="s"/>
+    <Float64 name="time" valueReference="78" causality="independent" variability="continuous" description="Simulation time" declaredType="s"/>
     <Float64 name="thrust" valueReference="0" description="total thrust f (input_mode 1; starts at m*g of the default vehicle)" causality="input" variability="continuous" declaredType="N" start="19.62"/>
     <Float64 name="tau_x" valueReference="1" description="roll torque (input_mode 1)" causality="input" variability="continuous" declaredType="N.m" start="0"/>
     <Float64 name="tau_y" valueReference="2" description="pitch torque (input_mode 1)" causality="input" variability="continuous" declaredType="N.m" start="0"/>
@@ -138,24 +138,56 @@
     <Float64 name="init.theta_dot" valueReference="59" description="initial Euler-angle rate dtheta/dt" causality="parameter" variability="fixed" initial="exact" declaredType="rad/s" start="0"/>
     <Float64 name="init.psi_dot" valueReference="60" description="initial Euler-angle rate dpsi/dt" causality="parameter" variability="fixed" initial="exact" declaredType="rad/s" start="0"/>
     <Int32 name="max_substeps" valueReference="61" description="most RK4 sub-steps one fmi2DoStep may take, 1 to 250000: a step needing more (h &gt; max_substeps*max_substep) is refused with fmi2Error, so every call returns in bounded time" causality="parameter" variability="tunable" initial="exact" start="100000"/>
+    <Float64 name="der(x)" valueReference="62" description="time derivative of x (Model Exchange)" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="14"/>
+    <Float64 name="der(y)" valueReference="63" description="time derivative of y (Model Exchange)" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="15"/>
+    <Float64 name="der(z)" valueReference="64" description="time derivative of z (Model Exchange)" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="16"/>
+    <Float64 name="der(phi)" valueReference="65" description="time derivative of phi (Model Exchange)" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="17"/>
+    <Float64 name="der(theta)" valueReference="66" description="time derivative of theta (Model Exchange)" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="18"/>
+    <Float64 name="der(psi)" valueReference="67" description="time derivative of psi (Model Exchange)" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="19"/>
+    <Float64 name="der(vx)" valueReference="68" description="time derivative of vx (Model Exchange)" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="20"/>
+    <Float64 name="der(vy)" valueReference="69" description="time derivative of vy (Model Exchange)" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="21"/>
+    <Float64 name="der(vz)" valueReference="70" description="time derivative of vz (Model Exchange)" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="22"/>
+    <Float64 name="der(phi_dot)" valueReference="71" description="time derivative of phi_dot (Model Exchange)" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="23"/>
+    <Float64 name="der(theta_dot)" valueReference="72" description="time derivative of theta_dot (Model Exchange)" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="24"/>
+    <Float64 name="der(psi_dot)" valueReference="73" description="time derivative of psi_dot (Model Exchange)" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="25"/>
+    <Float64 name="der(rotor_1)" valueReference="74" description="time derivative of rotor_1 (Model Exchange)" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="26"/>
+    <Float64 name="der(rotor_2)" valueReference="75" description="time derivative of rotor_2 (Model Exchange)" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="27"/>
+    <Float64 name="der(rotor_3)" valueReference="76" description="time derivative of rotor_3 (Model Exchange)" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="28"/>
+    <Float64 name="der(rotor_4)" valueReference="77" description="time derivative of rotor_4 (Model Exchange)" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="29"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="14" dependencies="" dependenciesKind=""/>
-    <Output valueReference="15" dependencies="" dependenciesKind=""/>
-    <Output valueReference="16" dependencies="" dependenciesKind=""/>
-    <Output valueReference="17" dependencies="" dependenciesKind=""/>
-    <Output valueReference="18" dependencies="" dependenciesKind=""/>
-    <Output valueReference="19" dependencies="" dependenciesKind=""/>
-    <Output valueReference="20" dependencies="" dependenciesKind=""/>
-    <Output valueReference="21" dependencies="" dependenciesKind=""/>
-    <Output valueReference="22" dependencies="" dependenciesKind=""/>
-    <Output valueReference="23" dependencies="" dependenciesKind=""/>
-    <Output valueReference="24" dependencies="" dependenciesKind=""/>
-    <Output valueReference="25" dependencies="" dependenciesKind=""/>
-    <Output valueReference="26" dependencies="" dependenciesKind=""/>
-    <Output valueReference="27" dependencies="" dependenciesKind=""/>
-    <Output valueReference="28" dependencies="" dependenciesKind=""/>
-    <Output valueReference="29" dependencies="" dependenciesKind=""/>
+    <Output valueReference="14" dependencies="14" dependenciesKind="dependent"/>
+    <Output valueReference="15" dependencies="15" dependenciesKind="dependent"/>
+    <Output valueReference="16" dependencies="16" dependenciesKind="dependent"/>
+    <Output valueReference="17" dependencies="17" dependenciesKind="dependent"/>
+    <Output valueReference="18" dependencies="18" dependenciesKind="dependent"/>
+    <Output valueReference="19" dependencies="19" dependenciesKind="dependent"/>
+    <Output valueReference="20" dependencies="20" dependenciesKind="dependent"/>
+    <Output valueReference="21" dependencies="21" dependenciesKind="dependent"/>
+    <Output valueReference="22" dependencies="22" dependenciesKind="dependent"/>
+    <Output valueReference="23" dependencies="23" dependenciesKind="dependent"/>
+    <Output valueReference="24" dependencies="24" dependenciesKind="dependent"/>
+    <Output valueReference="25" dependencies="25" dependenciesKind="dependent"/>
+    <Output valueReference="26" dependencies="26" dependenciesKind="dependent"/>
+    <Output valueReference="27" dependencies="27" dependenciesKind="dependent"/>
+    <Output valueReference="28" dependencies="28" dependenciesKind="dependent"/>
+    <Output valueReference="29" dependencies="29" dependenciesKind="dependent"/>
+    <ContinuousStateDerivative valueReference="62" dependencies="20" dependenciesKind="dependent"/>
+    <ContinuousStateDerivative valueReference="63" dependencies="21" dependenciesKind="dependent"/>
+    <ContinuousStateDerivative valueReference="64" dependencies="22" dependenciesKind="dependent"/>
+    <ContinuousStateDerivative valueReference="65" dependencies="23" dependenciesKind="dependent"/>
+    <ContinuousStateDerivative valueReference="66" dependencies="24" dependenciesKind="dependent"/>
+    <ContinuousStateDerivative valueReference="67" dependencies="25" dependenciesKind="dependent"/>
+    <ContinuousStateDerivative valueReference="68" dependencies="0 4 5 6 7 8 17 18 19 20 26 27 28 29" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="69" dependencies="0 4 5 6 7 9 17 18 19 21 26 27 28 29" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="70" dependencies="0 4 5 6 7 10 17 18 22 26 27 28 29" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="71" dependencies="1 4 5 6 7 11 23 24 25 26 27 28 29" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="72" dependencies="2 4 5 6 7 12 23 24 25 26 27 28 29" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="73" dependencies="3 4 5 6 7 13 23 24 25 26 27 28 29" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="74" dependencies="4 26" dependenciesKind="dependent dependent"/>
+    <ContinuousStateDerivative valueReference="75" dependencies="5 27" dependenciesKind="dependent dependent"/>
+    <ContinuousStateDerivative valueReference="76" dependencies="6 28" dependenciesKind="dependent dependent"/>
+    <ContinuousStateDerivative valueReference="77" dependencies="7 29" dependenciesKind="dependent dependent"/>
     <InitialUnknown valueReference="14" dependencies="49" dependenciesKind="dependent"/>
     <InitialUnknown valueReference="15" dependencies="50" dependenciesKind="dependent"/>
     <InitialUnknown valueReference="16" dependencies="51" dependenciesKind="dependent"/>
@@ -172,5 +204,21 @@
     <InitialUnknown valueReference="27" dependencies="30 31 42 45 46" dependenciesKind="dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="28" dependencies="30 31 42 45 46" dependenciesKind="dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="29" dependencies="30 31 42 45 46" dependenciesKind="dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="62" dependencies="55" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="63" dependencies="56" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="64" dependencies="57" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="65" dependencies="58" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="66" dependencies="59" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="67" dependencies="60" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="68" dependencies="0 4 5 6 7 8 30 31 36 42 44 45 46 47 52 53 54 55" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="69" dependencies="0 4 5 6 7 9 30 31 37 42 44 45 46 47 52 53 54 56" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="70" dependencies="0 4 5 6 7 10 30 31 38 42 44 45 46 47 52 53 57" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="71" dependencies="0 1 4 5 6 7 11 30 31 32 33 34 35 39 42 43 44 45 46 47 58 59 60" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="72" dependencies="0 2 4 5 6 7 12 30 31 32 33 34 35 40 42 43 44 45 46 47 58 59 60" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="73" dependencies="0 3 4 5 6 7 13 30 31 32 33 34 35 41 42 43 44 45 46 47 58 59 60" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="74" dependencies="0 4 5 6 7 30 31 42 44 45 46 47" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="75" dependencies="0 4 5 6 7 30 31 42 44 45 46 47" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="76" dependencies="0 4 5 6 7 30 31 42 44 45 46 47" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="77" dependencies="0 4 5 6 7 30 31 42 44 45 46 47" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
   </ModelStructure>
 </fmiModelDescription>

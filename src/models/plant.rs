@@ -7,7 +7,9 @@ use std::sync::OnceLock;
 use serde::{Deserialize, Serialize};
 
 use super::model_error;
-use crate::fmi::model::{Dependencies, Documentation, Model, ModelError, Variability, Variable};
+use crate::fmi::model::{
+    ContinuousState, Dependencies, Documentation, Model, ModelError, Variability, Variable,
+};
 use fmi2_export::table::{Table, Variables};
 use fmi2_export::{input, integer, real};
 use quadcore::plant::PlantInput;
@@ -131,8 +133,106 @@ fn table() -> Variables<Plant> {
     state_variable!(init t, 10, "init.theta_dot", "rad/s", "Euler-angle rate dtheta/dt");
     state_variable!(init t, 11, "init.psi_dot", "rad/s", "Euler-angle rate dpsi/dt");
     integer!(t, "max_substeps", tunable, "most RK4 sub-steps one fmi2DoStep may take, 1 to 250000: a step needing more (h > max_substeps*max_substep) is refused with fmi2Error, so every call returns in bounded time"; core.params.max_substeps);
+    derivatives(&mut t);
     t.finish()
 }
+
+// Model Exchange: the derivatives of the 16 states, read by `fmi2GetDerivatives` (and, one at a
+// time, by `fmi2GetReal`). What each depends on, among the inputs and states (`<Derivatives>`)
+// and among the inputs and parameters in Initialization Mode (a superset there: every parameter
+// the equation or the initial rotor speed reads).
+/// The rotor commands and speeds, one of which sets thrust and torques (the input mode and the
+/// motor lag choose which).
+const ROTORS: &[&str] = &[
+    "omega_1", "omega_2", "omega_3", "omega_4", "rotor_1", "rotor_2", "rotor_3", "rotor_4",
+];
+/// What the thrust and the initial rotor speeds read in Initialization Mode.
+const THRUST_INIT: &[&str] = &[
+    "thrust",
+    "omega_1",
+    "omega_2",
+    "omega_3",
+    "omega_4",
+    "m",
+    "g",
+    "C_T",
+    "input_mode",
+    "omega_min",
+    "omega_max",
+    "motor_tau",
+];
+/// What the torques read in Initialization Mode besides [`THRUST_INIT`].
+const TORQUE_INIT: &[&str] = &["Ix", "Iy", "Iz", "l", "C_M"];
+
+/// The derivative of state `$i`, named `der(<state>)`.
+macro_rules! derivative {
+    ($t:ident, $i:literal, $name:literal, $unit:literal, $step:expr, $init:expr) => {
+        $t.derivative(
+            concat!("der(", $name, ")"),
+            Some($unit),
+            concat!("time derivative of ", $name, " (Model Exchange)"),
+            Dependencies {
+                step: $step,
+                init: $init,
+            },
+            |m| m.core.derivative(&m.core.state)[$i],
+        );
+    };
+}
+
+#[rustfmt::skip]
+fn derivatives(t: &mut Table<Plant>) {
+    derivative!(t, 0, "x", "m/s", &[&["vx"]], &[&["init.vx"]]);
+    derivative!(t, 1, "y", "m/s", &[&["vy"]], &[&["init.vy"]]);
+    derivative!(t, 2, "z", "m/s", &[&["vz"]], &[&["init.vz"]]);
+    derivative!(t, 3, "phi", "rad/s", &[&["phi_dot"]], &[&["init.phi_dot"]]);
+    derivative!(t, 4, "theta", "rad/s", &[&["theta_dot"]], &[&["init.theta_dot"]]);
+    derivative!(t, 5, "psi", "rad/s", &[&["psi_dot"]], &[&["init.psi_dot"]]);
+    derivative!(t, 6, "vx", "m/s2", &[&["phi", "theta", "psi", "vx", "thrust", "d_x"], ROTORS],
+        &[&["init.phi", "init.theta", "init.psi", "init.vx", "k1", "d_x"], THRUST_INIT]);
+    derivative!(t, 7, "vy", "m/s2", &[&["phi", "theta", "psi", "vy", "thrust", "d_y"], ROTORS],
+        &[&["init.phi", "init.theta", "init.psi", "init.vy", "k2", "d_y"], THRUST_INIT]);
+    derivative!(t, 8, "vz", "m/s2", &[&["phi", "theta", "vz", "thrust", "d_z"], ROTORS],
+        &[&["init.phi", "init.theta", "init.vz", "k3", "d_z"], THRUST_INIT]);
+    derivative!(t, 9, "phi_dot", "rad/s2", &[&["phi_dot", "theta_dot", "psi_dot", "tau_x", "d_phi"], ROTORS],
+        &[&["init.phi_dot", "init.theta_dot", "init.psi_dot", "k4", "tau_x", "d_phi"], THRUST_INIT, TORQUE_INIT]);
+    derivative!(t, 10, "theta_dot", "rad/s2", &[&["phi_dot", "theta_dot", "psi_dot", "tau_y", "d_theta"], ROTORS],
+        &[&["init.phi_dot", "init.theta_dot", "init.psi_dot", "k5", "tau_y", "d_theta"], THRUST_INIT, TORQUE_INIT]);
+    derivative!(t, 11, "psi_dot", "rad/s2", &[&["phi_dot", "theta_dot", "psi_dot", "tau_z", "d_psi"], ROTORS],
+        &[&["init.phi_dot", "init.theta_dot", "init.psi_dot", "k6", "tau_z", "d_psi"], THRUST_INIT, TORQUE_INIT]);
+    derivative!(t, 12, "rotor_1", "rad/s2", &[&["omega_1", "rotor_1"]], &[&["omega_1"], THRUST_INIT]);
+    derivative!(t, 13, "rotor_2", "rad/s2", &[&["omega_2", "rotor_2"]], &[&["omega_2"], THRUST_INIT]);
+    derivative!(t, 14, "rotor_3", "rad/s2", &[&["omega_3", "rotor_3"]], &[&["omega_3"], THRUST_INIT]);
+    derivative!(t, 15, "rotor_4", "rad/s2", &[&["omega_4", "rotor_4"]], &[&["omega_4"], THRUST_INIT]);
+}
+
+/// The continuous states in the order of the state vector (`quadcore::Plant::state`), each
+/// with its derivative's variable.
+const STATES: [ContinuousState; 16] = {
+    macro_rules! states {
+        ($($name:literal),*) => {
+            [$(ContinuousState { state: $name, derivative: concat!("der(", $name, ")") }),*]
+        };
+    }
+    states!(
+        "x",
+        "y",
+        "z",
+        "phi",
+        "theta",
+        "psi",
+        "vx",
+        "vy",
+        "vz",
+        "phi_dot",
+        "theta_dot",
+        "psi_dot",
+        "rotor_1",
+        "rotor_2",
+        "rotor_3",
+        "rotor_4"
+    )
+};
 
 impl Model for Plant {
     const PROVENANCE: fmi2_export::model::Provenance = fmi2_export::provenance!();
@@ -145,6 +245,34 @@ impl Model for Plant {
     fn variables() -> &'static [Variable<Self>] {
         static TABLE: OnceLock<Variables<Plant>> = OnceLock::new();
         TABLE.get_or_init(table).as_slice()
+    }
+
+    /// Pose, velocities, Euler-angle rates and the four rotor speeds: all 16, whatever the
+    /// input mode. Without a motor lag the rotor speeds do not move (their derivatives are 0,
+    /// as the co-simulation step leaves them).
+    const CONTINUOUS_STATES: &'static [ContinuousState] = &STATES;
+
+    fn continuous_states(&self, x: &mut [f64]) {
+        x.copy_from_slice(self.core.state.as_slice());
+    }
+
+    fn set_continuous_states(&mut self, x: &[f64]) {
+        self.core.state.copy_from_slice(x);
+        // As after a step: a parameter set from now on leaves the state where it is.
+        self.started = true;
+    }
+
+    fn derivatives(&self, dx: &mut [f64]) -> Result<(), ModelError> {
+        dx.copy_from_slice(self.core.derivative(&self.core.state).as_slice());
+        Ok(())
+    }
+
+    /// 1 for pose, velocities and rates (m, rad, m/s, rad/s), the default vehicle's hover
+    /// speed for the rotors: constants, so they never change.
+    fn nominals(&self, nominal: &mut [f64]) {
+        let (body, rotors) = nominal.split_at_mut(12);
+        body.fill(1.0);
+        rotors.fill(quadcore::PlantParams::default().hover_speed());
     }
 
     fn apply_parameters(&mut self) -> Result<(), ModelError> {

@@ -311,9 +311,115 @@ impl Instance {
     pub(crate) fn exit_initialization_mode(&mut self) -> Status {
         let s = self.slave.exit_initialization_mode(&mut self.ctx);
         if s <= Status::Warning {
-            self.ctx.state = State::StepComplete;
+            self.ctx.state = if self.ctx.model_exchange {
+                State::EventMode
+            } else {
+                State::StepComplete
+            };
         }
         s
+    }
+
+    // Model Exchange. The models have no event indicators and no discrete states: an event
+    // changes nothing, and the states' nominal values never change.
+
+    /// `fmi2SetTime`, `fmi3SetTime`: the model's equations do not depend on time; the time is
+    /// kept for `fmi2GetRealStatus` and FMI 3.0's `time` variable.
+    pub(crate) fn set_time(&mut self, t: f64) -> Status {
+        if !t.is_finite() {
+            return self
+                .ctx
+                .report(Status::Error, format_args!("time {t} is not finite"));
+        }
+        self.ctx.time = t;
+        Status::Ok
+    }
+
+    pub(crate) fn enter_event_mode(&mut self) -> Status {
+        self.ctx.state = State::EventMode;
+        Status::Ok
+    }
+
+    pub(crate) fn enter_continuous_time_mode(&mut self) -> Status {
+        self.ctx.state = State::ContinuousTimeMode;
+        Status::Ok
+    }
+
+    /// `n`, the length the master passed for an array of one value per continuous state, is
+    /// the number of states (else logged, `fmi2Error`).
+    pub(crate) fn check_state_count(&self, n: usize, what: &str) -> Status {
+        let expected = self.slave.state_count();
+        if n == expected {
+            Status::Ok
+        } else {
+            self.ctx.report(
+                Status::Error,
+                format_args!("{what}: {n} values for {expected} continuous states"),
+            )
+        }
+    }
+
+    /// `fmi2GetContinuousStates` and the like: `n` values into `out` by `f`.
+    ///
+    /// # Safety
+    /// `out` must be NULL or valid for `n` writes.
+    pub(crate) unsafe fn state_array(
+        &mut self,
+        out: *mut f64,
+        n: usize,
+        what: &str,
+        f: impl FnOnce(&mut dyn Slave, &mut Ctx, &mut [f64]) -> Status,
+    ) -> Status {
+        let s = self.check_state_count(n, what);
+        if s != Status::Ok {
+            return s;
+        }
+        // SAFETY: forwarded from this function's contract.
+        let Some(out) = (unsafe { slice_mut(out, n) }) else {
+            return null_arg(&self.ctx, what);
+        };
+        f(&mut *self.slave, &mut self.ctx, out)
+    }
+
+    /// `fmi2SetContinuousStates`, `fmi3SetContinuousStates`.
+    ///
+    /// # Safety
+    /// `x` must be NULL or valid for `n` reads.
+    pub(crate) unsafe fn set_continuous_states(&mut self, x: *const f64, n: usize) -> Status {
+        let s = self.check_state_count(n, "x[]");
+        if s != Status::Ok {
+            return s;
+        }
+        // SAFETY: forwarded from this function's contract.
+        let Some(x) = (unsafe { slice(x, n) }) else {
+            return null_arg(&self.ctx, "x[]");
+        };
+        self.slave.set_continuous_states(&mut self.ctx, x)
+    }
+
+    /// `fmi2GetEventIndicators`, `fmi3GetEventIndicators`: there are none, so `n` must be 0.
+    pub(crate) fn no_event_indicators(&self, n: usize) -> Status {
+        if n == 0 {
+            Status::Ok
+        } else {
+            self.ctx.report(
+                Status::Error,
+                format_args!("{n} event indicators asked for; the model has none"),
+            )
+        }
+    }
+
+    /// Write `v` to `p` (an FMI out-argument), or report NULL.
+    ///
+    /// # Safety
+    /// `p` must be NULL or valid for a write.
+    pub(crate) unsafe fn write_out<T>(&self, p: *mut T, v: T, what: &str) -> Status {
+        if p.is_null() {
+            return null_arg(&self.ctx, what);
+        }
+        // SAFETY: non-NULL and, per this function's contract, valid for a write.
+        unsafe { p.write(v) };
+        Status::Ok
     }
 
     pub(crate) fn terminate(&mut self) -> Status {
@@ -520,18 +626,21 @@ unsafe fn instantiate(
         return core::ptr::null_mut();
     };
     let supported = |logger: &Logger| {
-        if fmu_type == fmi2CoSimulation {
+        if fmu_type == fmi2CoSimulation || fmu_type == fmi2ModelExchange {
             return true;
         }
         logger.log(
             Status::Error,
             F,
-            format_args!("fmuType {fmu_type} is not supported (co-simulation only)"),
+            format_args!(
+                "fmuType {fmu_type} is neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)"
+            ),
         );
         false
     };
+    let me = fmu_type == fmi2ModelExchange;
     // SAFETY: forwarded from this function's contract.
-    unsafe { create(models, F, logger, name_c, guid, "fmuGUID", supported) }
+    unsafe { create(models, F, logger, name_c, guid, "fmuGUID", me, supported) }
 }
 
 /// The C string at `p`, or `""` for NULL.
@@ -551,10 +660,12 @@ pub(crate) unsafe fn c_str_or_empty<'a>(p: *const c_char) -> &'a CStr {
 /// the GUID (FMI 3.0's instantiation token: the same string) checked, `supported` asked about
 /// the rest of the arguments (it logs why not), the model found by GUID, the instance made.
 /// Never panics across the boundary; NULL on any failure. `f` names the function in messages,
-/// `token` the GUID's argument.
+/// `token` the GUID's argument; `model_exchange`: an instance for Model Exchange, refused for a
+/// model without continuous states.
 ///
 /// # Safety
 /// `guid` must be NULL or NUL-terminated.
+#[allow(clippy::too_many_arguments)]
 pub(crate) unsafe fn create(
     models: &'static [ModelEntry],
     f: &'static str,
@@ -562,6 +673,7 @@ pub(crate) unsafe fn create(
     name: &CStr,
     guid: *const c_char,
     token: &str,
+    model_exchange: bool,
     supported: impl FnOnce(&Logger) -> bool,
 ) -> *mut core::ffi::c_void {
     let result = catch_unwind(AssertUnwindSafe(|| {
@@ -593,11 +705,24 @@ pub(crate) unsafe fn create(
             );
             return None;
         };
-        Some(((entry.new_slave)(), entry))
+        let slave = (entry.new_slave)();
+        if model_exchange && slave.state_count() == 0 {
+            logger.log(
+                Status::Error,
+                f,
+                format_args!(
+                    "model {} has no continuous states: co-simulation only",
+                    entry.model_identifier
+                ),
+            );
+            return None;
+        }
+        Some((slave, entry))
     }));
     match result {
         Ok(Some((slave, entry))) => {
-            let ctx = Ctx::new(logger);
+            let mut ctx = Ctx::new(logger);
+            ctx.model_exchange = model_exchange;
             ctx.logger.log(
                 Status::Ok,
                 f,
@@ -1044,6 +1169,130 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
     unsafe {
         guard(c, &st::GET_STRING_STATUS, |i| {
             i.write_status(value, None, s)
+        })
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Model Exchange (FMI 2.0 chapter 3), for a model with continuous states
+// (`Model::CONTINUOUS_STATES`): an instance made with `fmi2ModelExchange` goes from
+// Initialization Mode to Event Mode; the functions below move it between Event and
+// Continuous-Time Mode and hand the states and their derivatives to the master's integrator.
+// A co-simulation instance never enters those modes, so the guard refuses them there.
+// ---------------------------------------------------------------------------------------------
+
+pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
+    // SAFETY: the master's FMI obligations on `c`.
+    unsafe { guard(c, &st::ENTER_EVENT_MODE, Instance::enter_event_mode) }
+}
+
+pub unsafe extern "C" fn fmi2NewDiscreteStates(
+    c: fmi2Component,
+    eventInfo: *mut fmi2EventInfo,
+) -> fmi2Status {
+    // No discrete states, no time events: nothing changes, nothing more is needed.
+    let info = fmi2EventInfo::default();
+    // SAFETY: the master's FMI obligations on `c` and `eventInfo`.
+    unsafe {
+        guard(c, &st::NEW_DISCRETE_STATES, |i| {
+            i.write_out(eventInfo, info, "eventInfo")
+        })
+    }
+}
+
+pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
+    // SAFETY: the master's FMI obligations on `c`.
+    unsafe {
+        guard(
+            c,
+            &st::ENTER_CONTINUOUS_TIME_MODE,
+            Instance::enter_continuous_time_mode,
+        )
+    }
+}
+
+pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+    c: fmi2Component,
+    _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+    enterEventMode: *mut fmi2Boolean,
+    terminateSimulation: *mut fmi2Boolean,
+) -> fmi2Status {
+    // SAFETY: the master's FMI obligations on `c` and the two out-arguments.
+    unsafe {
+        guard(c, &st::COMPLETED_INTEGRATOR_STEP, |i| {
+            i.write_out(enterEventMode, fmi2False, "enterEventMode")
+                .max(i.write_out(terminateSimulation, fmi2False, "terminateSimulation"))
+        })
+    }
+}
+
+pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status {
+    // SAFETY: the master's FMI obligations on `c`.
+    unsafe { guard(c, &st::SET_TIME, |i| i.set_time(time)) }
+}
+
+pub unsafe extern "C" fn fmi2SetContinuousStates(
+    c: fmi2Component,
+    x: *const fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    // SAFETY: the master's FMI obligations on `c` and `x`.
+    unsafe {
+        guard(c, &st::SET_CONTINUOUS_STATES, |i| {
+            i.set_continuous_states(x, nx)
+        })
+    }
+}
+
+pub unsafe extern "C" fn fmi2GetDerivatives(
+    c: fmi2Component,
+    derivatives: *mut fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    // SAFETY: the master's FMI obligations on `c` and `derivatives`.
+    unsafe {
+        guard(c, &st::GET_DERIVATIVES, |i| {
+            i.state_array(derivatives, nx, "derivatives[]", |s, ctx, dx| {
+                s.derivatives(ctx, dx)
+            })
+        })
+    }
+}
+
+pub unsafe extern "C" fn fmi2GetEventIndicators(
+    c: fmi2Component,
+    _eventIndicators: *mut fmi2Real,
+    ni: usize,
+) -> fmi2Status {
+    // SAFETY: the master's FMI obligations on `c`; the array is not accessed (it has no element).
+    unsafe { guard(c, &st::GET_EVENT_INDICATORS, |i| i.no_event_indicators(ni)) }
+}
+
+pub unsafe extern "C" fn fmi2GetContinuousStates(
+    c: fmi2Component,
+    x: *mut fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    // SAFETY: the master's FMI obligations on `c` and `x`.
+    unsafe {
+        guard(c, &st::GET_CONTINUOUS_STATES, |i| {
+            i.state_array(x, nx, "x[]", |s, ctx, x| s.continuous_states(ctx, x))
+        })
+    }
+}
+
+pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
+    c: fmi2Component,
+    x_nominal: *mut fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    // SAFETY: the master's FMI obligations on `c` and `x_nominal`.
+    unsafe {
+        guard(c, &st::GET_NOMINALS_OF_CONTINUOUS_STATES, |i| {
+            i.state_array(x_nominal, nx, "x_nominal[]", |s, _, n| {
+                s.nominals(n);
+                Status::Ok
+            })
         })
     }
 }

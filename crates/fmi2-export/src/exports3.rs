@@ -332,6 +332,7 @@ pub unsafe fn instantiate_co_simulation_from(
             name,
             instantiationToken,
             "instantiationToken",
+            false,
             supported,
         )
     }

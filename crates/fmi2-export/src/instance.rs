@@ -28,6 +28,9 @@ pub(crate) struct Ctx {
     /// The FMI function being executed, for log messages.
     pub func: &'static str,
     pub logger: Logger,
+    /// Made for Model Exchange (`fmi2ModelExchange`, `fmi3InstantiateModelExchange`): Event
+    /// and Continuous-Time Mode instead of stepping; `time` is the time set by the master.
+    pub model_exchange: bool,
 }
 
 impl Ctx {
@@ -39,6 +42,7 @@ impl Ctx {
             validated: false,
             func: "",
             logger,
+            model_exchange: false,
         }
     }
 
@@ -84,6 +88,17 @@ pub(crate) trait Slave {
     /// variable `time` is value reference `n`.
     fn variable_count(&self) -> u32;
     fn do_step(&mut self, ctx: &mut Ctx, t: f64, h: f64) -> Status;
+    /// Model Exchange: the number of continuous states (0: co-simulation only).
+    fn state_count(&self) -> usize;
+    /// The continuous states into `x` (`x.len()` = [`Slave::state_count`], checked by the
+    /// caller), with the parameters applied first in Initialization Mode.
+    fn continuous_states(&mut self, ctx: &mut Ctx, x: &mut [f64]) -> Status;
+    /// Set the continuous states (refused, nothing changed, unless every value is finite).
+    fn set_continuous_states(&mut self, ctx: &mut Ctx, x: &[f64]) -> Status;
+    /// The state derivatives into `dx` (refused if one is not finite).
+    fn derivatives(&mut self, ctx: &mut Ctx, dx: &mut [f64]) -> Status;
+    /// The states' nominal values into `nominal`.
+    fn nominals(&self, nominal: &mut [f64]);
     fn snapshot(&self, ctx: &Ctx) -> Box<dyn Any>;
     /// Overwrite `slot` with a snapshot, reusing its allocation when it holds this model's type.
     fn snapshot_into(&self, ctx: &Ctx, slot: &mut FmuState);
@@ -254,6 +269,9 @@ fn set_refusal<M>(var: &Variable<M>, state: State) -> Option<&'static str> {
     match (var.causality, var.variability) {
         (_, Variability::Constant) => Some("constants cannot be set"),
         (Causality::Input, _) => None,
+        (Causality::Parameter, _) if state == State::ContinuousTimeMode => Some(
+            "parameters cannot be set in Continuous-Time Mode (tunable ones in Event Mode only)",
+        ),
         (Causality::Parameter, Variability::Tunable) => None,
         (Causality::Parameter, _) => match state {
             State::Instantiated | State::InitializationMode => None,
@@ -740,6 +758,64 @@ impl<M: Model> Slave for ModelSlave<M> {
         }
     }
 
+    fn state_count(&self) -> usize {
+        M::CONTINUOUS_STATES.len()
+    }
+
+    fn continuous_states(&mut self, ctx: &mut Ctx, x: &mut [f64]) -> Status {
+        let s = self.refresh_outputs(ctx);
+        if s != Status::Ok {
+            return s;
+        }
+        self.model.continuous_states(x);
+        Status::Ok
+    }
+
+    fn set_continuous_states(&mut self, ctx: &mut Ctx, x: &[f64]) -> Status {
+        if let Some(i) = x.iter().position(|v| !v.is_finite()) {
+            return ctx.report(
+                Status::Error,
+                format_args!(
+                    "state {} = {} is not finite; no state set",
+                    M::CONTINUOUS_STATES[i].state,
+                    x[i]
+                ),
+            );
+        }
+        self.model.set_continuous_states(x);
+        ctx.stale = true;
+        Status::Ok
+    }
+
+    fn derivatives(&mut self, ctx: &mut Ctx, dx: &mut [f64]) -> Status {
+        let s = self.refresh_outputs(ctx);
+        if s != Status::Ok {
+            return s;
+        }
+        if let Err(e) = self.model.derivatives(dx) {
+            return ctx.report(
+                Self::failure_status(ctx),
+                format_args!("computing the derivatives failed: {e}"),
+            );
+        }
+        match dx.iter().position(|v| !v.is_finite()) {
+            None => Status::Ok,
+            Some(i) => ctx.report(
+                Self::failure_status(ctx),
+                format_args!(
+                    "derivative {} = {} is not finite{}",
+                    M::CONTINUOUS_STATES[i].derivative,
+                    dx[i],
+                    Self::still_in(ctx)
+                ),
+            ),
+        }
+    }
+
+    fn nominals(&self, nominal: &mut [f64]) {
+        self.model.nominals(nominal);
+    }
+
     fn snapshot(&self, ctx: &Ctx) -> Box<dyn Any> {
         Box::new(self.snap(ctx))
     }
@@ -783,6 +859,28 @@ impl<M: Model> Slave for ModelSlave<M> {
         } else {
             ctx.state
         };
+        let foreign_kind = if ctx.model_exchange {
+            target.co_simulation_only()
+        } else {
+            target.model_exchange_only()
+        };
+        if foreign_kind {
+            // Only from `error`: a state taken by an instance of the other interface would
+            // bring back a lifecycle state this instance cannot be in.
+            return ctx.report(
+                Status::Error,
+                format_args!(
+                    "the FMU state was taken in state {:?}, which an instance made for {} \
+                     cannot enter; not restored",
+                    s.state,
+                    if ctx.model_exchange {
+                        "Model Exchange"
+                    } else {
+                        "co-simulation"
+                    }
+                ),
+            );
+        }
         let before_init = |st: State| matches!(st, State::Instantiated | State::InitializationMode);
         if before_init(target) {
             self.model.clone_from(&s.model);

@@ -223,6 +223,43 @@ pub trait Model: Default + Clone + Serialize + DeserializeOwned + 'static {
     /// `fmi2SetupExperiment`'s `startTime` (the first communication point), for models whose
     /// outputs are functions of time. `fmi2Reset` starts again from `M::default()` at t = 0.
     fn setup_experiment(&mut self, _start_time: f64) {}
+
+    /// Model Exchange: the continuous states `x` of `ẋ = f(x, u, p)`, in the order of the
+    /// state vector, each named by its variable in the table and by the variable of its
+    /// derivative (a local declared with [`Table::derivative`](crate::table::Table::derivative)).
+    /// Empty (the default): the model is co-simulation only, and `fmi2Instantiate` refuses
+    /// `fmi2ModelExchange`. A model that declares states also implements the four methods below;
+    /// the glue checks every length, so each sees slices of exactly `CONTINUOUS_STATES.len()`.
+    const CONTINUOUS_STATES: &'static [ContinuousState] = &[];
+
+    /// Copy the continuous states into `x` (`fmi2GetContinuousStates`).
+    fn continuous_states(&self, _x: &mut [f64]) {}
+
+    /// Set the continuous states from `x` (`fmi2SetContinuousStates`; every value finite: the
+    /// glue refuses the call otherwise). The outputs are recomputed before they are next read.
+    fn set_continuous_states(&mut self, _x: &[f64]) {}
+
+    /// The derivatives `ẋ = f(x, u, p)` at the current states, inputs and parameters into `dx`
+    /// (`fmi2GetDerivatives`). No hidden integrator: nothing in the model changes.
+    fn derivatives(&self, _dx: &mut [f64]) -> Result<(), ModelError> {
+        Ok(())
+    }
+
+    /// The nominal magnitude of each state (`fmi2GetNominalsOfContinuousStates`), for the
+    /// integrator's error weights; they never change, so `fmi2NewDiscreteStates` reports
+    /// `nominalsOfContinuousStatesChanged = false`. Default 1.
+    fn nominals(&self, nominal: &mut [f64]) {
+        nominal.fill(1.0);
+    }
+}
+
+/// One continuous state of a Model Exchange model: the variable holding it and the variable
+/// holding its derivative, by name (both in the table; the XML writes the derivative's
+/// `derivative` attribute and `<Derivatives>` from these pairs).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ContinuousState {
+    pub state: &'static str,
+    pub derivative: &'static str,
 }
 
 /// A fingerprint of `M`'s variable table: CRC-32 of the model identifier and, per variable, its

@@ -8,7 +8,8 @@ use super::entry::ModelEntry;
 /// `export_fmus!(crate::models::Controller, crate::models::Plant);` at the root of the crate
 /// built as the `cdylib` defines
 /// - `pub static MODELS: &[ModelEntry]`, the list (for the XML generator and the packager), and
-/// - `pub mod c_api`, the 34 `#[no_mangle] extern "C" fn fmi2*` entry points, each a call to its
+/// - `pub mod c_api`, the 44 `#[no_mangle] extern "C" fn fmi2*` entry points (co-simulation and Model
+///   Exchange), each a call to its
 ///   namesake in [`exports`](crate::exports); `fmi2Instantiate` dispatches on the GUID over
 ///   `MODELS` (plus the test models with the `test-models` feature);
 /// - `pub mod c_api3`, the FMI 3.0 entry points (`fmi3*`, every function of `fmi3Functions.h`),
@@ -23,7 +24,8 @@ macro_rules! export_fmus {
         pub static MODELS: &[$crate::ModelEntry] =
             &[$($crate::ModelEntry::of::<$model>()),*];
 
-        /// The exported FMI 2.0 co-simulation C API (defined by `fmi2_export::export_fmus!`).
+        /// The exported FMI 2.0 C API, co-simulation and Model Exchange (defined by
+        /// `fmi2_export::export_fmus!`).
         #[allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
         pub mod c_api {
             use super::MODELS;
@@ -230,6 +232,66 @@ macro_rules! export_fmus {
                 pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2String) -> fmi2Status {
                     // SAFETY: the master's FMI 2.0 obligations on the arguments, passed on unchanged.
                     unsafe { $crate::exports::fmi2GetStringStatus(c, s, value) }
+                }
+
+                #[no_mangle]
+                pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
+                    // SAFETY: the master's FMI 2.0 obligations on the arguments, passed on unchanged.
+                    unsafe { $crate::exports::fmi2EnterEventMode(c) }
+                }
+
+                #[no_mangle]
+                pub unsafe extern "C" fn fmi2NewDiscreteStates(c: fmi2Component, eventInfo: *mut fmi2EventInfo) -> fmi2Status {
+                    // SAFETY: the master's FMI 2.0 obligations on the arguments, passed on unchanged.
+                    unsafe { $crate::exports::fmi2NewDiscreteStates(c, eventInfo) }
+                }
+
+                #[no_mangle]
+                pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
+                    // SAFETY: the master's FMI 2.0 obligations on the arguments, passed on unchanged.
+                    unsafe { $crate::exports::fmi2EnterContinuousTimeMode(c) }
+                }
+
+                #[no_mangle]
+                pub unsafe extern "C" fn fmi2CompletedIntegratorStep(c: fmi2Component, noSetFMUStatePriorToCurrentPoint: fmi2Boolean, enterEventMode: *mut fmi2Boolean, terminateSimulation: *mut fmi2Boolean) -> fmi2Status {
+                    // SAFETY: the master's FMI 2.0 obligations on the arguments, passed on unchanged.
+                    unsafe { $crate::exports::fmi2CompletedIntegratorStep(c, noSetFMUStatePriorToCurrentPoint, enterEventMode, terminateSimulation) }
+                }
+
+                #[no_mangle]
+                pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status {
+                    // SAFETY: the master's FMI 2.0 obligations on the arguments, passed on unchanged.
+                    unsafe { $crate::exports::fmi2SetTime(c, time) }
+                }
+
+                #[no_mangle]
+                pub unsafe extern "C" fn fmi2SetContinuousStates(c: fmi2Component, x: *const fmi2Real, nx: usize) -> fmi2Status {
+                    // SAFETY: the master's FMI 2.0 obligations on the arguments, passed on unchanged.
+                    unsafe { $crate::exports::fmi2SetContinuousStates(c, x, nx) }
+                }
+
+                #[no_mangle]
+                pub unsafe extern "C" fn fmi2GetDerivatives(c: fmi2Component, derivatives: *mut fmi2Real, nx: usize) -> fmi2Status {
+                    // SAFETY: the master's FMI 2.0 obligations on the arguments, passed on unchanged.
+                    unsafe { $crate::exports::fmi2GetDerivatives(c, derivatives, nx) }
+                }
+
+                #[no_mangle]
+                pub unsafe extern "C" fn fmi2GetEventIndicators(c: fmi2Component, eventIndicators: *mut fmi2Real, ni: usize) -> fmi2Status {
+                    // SAFETY: the master's FMI 2.0 obligations on the arguments, passed on unchanged.
+                    unsafe { $crate::exports::fmi2GetEventIndicators(c, eventIndicators, ni) }
+                }
+
+                #[no_mangle]
+                pub unsafe extern "C" fn fmi2GetContinuousStates(c: fmi2Component, x: *mut fmi2Real, nx: usize) -> fmi2Status {
+                    // SAFETY: the master's FMI 2.0 obligations on the arguments, passed on unchanged.
+                    unsafe { $crate::exports::fmi2GetContinuousStates(c, x, nx) }
+                }
+
+                #[no_mangle]
+                pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(c: fmi2Component, x_nominal: *mut fmi2Real, nx: usize) -> fmi2Status {
+                    // SAFETY: the master's FMI 2.0 obligations on the arguments, passed on unchanged.
+                    unsafe { $crate::exports::fmi2GetNominalsOfContinuousStates(c, x_nominal, nx) }
                 }
         }
 

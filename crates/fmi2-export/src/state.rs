@@ -17,11 +17,15 @@ pub enum State {
     Terminated,
     Error,
     Fatal,
+    /// Model Exchange: Event Mode (after `fmi2ExitInitializationMode`, `fmi2EnterEventMode`).
+    EventMode,
+    /// Model Exchange: Continuous-Time Mode (after `fmi2EnterContinuousTimeMode`).
+    ContinuousTimeMode,
 }
 
 impl State {
     /// Every state an instance can be in, for table-driven checks.
-    pub const ALL: [State; 9] = [
+    pub const ALL: [State; 11] = [
         State::Instantiated,
         State::InitializationMode,
         State::StepComplete,
@@ -31,7 +35,23 @@ impl State {
         State::Terminated,
         State::Error,
         State::Fatal,
+        State::EventMode,
+        State::ContinuousTimeMode,
     ];
+
+    /// Whether this is a state of Model Exchange only (an instance made for co-simulation never
+    /// enters one, nor a Model Exchange instance a state of co-simulation only).
+    pub const fn model_exchange_only(self) -> bool {
+        matches!(self, State::EventMode | State::ContinuousTimeMode)
+    }
+
+    /// Whether this is a state of co-simulation only.
+    pub const fn co_simulation_only(self) -> bool {
+        matches!(
+            self,
+            State::StepComplete | State::StepInProgress | State::StepFailed | State::StepCanceled
+        )
+    }
 
     /// This state's bit in a [`Func::mask`].
     pub const fn bit(self) -> u16 {
@@ -47,6 +67,10 @@ const STEP_FAILED: u16 = State::StepFailed.bit();
 const STEP_CANCELED: u16 = State::StepCanceled.bit();
 const TERMINATED: u16 = State::Terminated.bit();
 const ERROR: u16 = State::Error.bit();
+const EVENT: u16 = State::EventMode.bit();
+const CONTINUOUS: u16 = State::ContinuousTimeMode.bit();
+/// The two states of Model Exchange between initialization and termination.
+const ME: u16 = EVENT | CONTINUOUS;
 
 /// A glue-internal status; ordered so that "worst status wins" is `max`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
@@ -101,6 +125,9 @@ macro_rules! funcs {
     };
 }
 
+// The functions common to both interfaces are allowed in the Model Exchange states as FMI 2.0's
+// table of section 3.2.3 allows them (a co-simulation instance never enters those states, so
+// its table, section 4.2.4, is unchanged).
 const ANY_BUT_FATAL: u16 = INSTANTIATED
     | INIT
     | STEP_COMPLETE
@@ -108,10 +135,14 @@ const ANY_BUT_FATAL: u16 = INSTANTIATED
     | STEP_FAILED
     | STEP_CANCELED
     | TERMINATED
-    | ERROR;
+    | ERROR
+    | ME;
 const FREE_LIKE: u16 =
-    INSTANTIATED | INIT | STEP_COMPLETE | STEP_FAILED | STEP_CANCELED | TERMINATED | ERROR;
-const GET_LIKE: u16 = INIT | STEP_COMPLETE | STEP_FAILED | STEP_CANCELED | TERMINATED | ERROR;
+    INSTANTIATED | INIT | STEP_COMPLETE | STEP_FAILED | STEP_CANCELED | TERMINATED | ERROR | ME;
+const GET_LIKE: u16 = INIT | STEP_COMPLETE | STEP_FAILED | STEP_CANCELED | TERMINATED | ERROR | ME;
+// Inputs in every Model Exchange state; tunable parameters in Event Mode only (checked per
+// variable, `set_refusal`).
+const SET_LIKE: u16 = INSTANTIATED | INIT | STEP_COMPLETE | ME;
 const STATUS_LIKE: u16 = STEP_COMPLETE | STEP_IN_PROGRESS | STEP_FAILED | TERMINATED;
 
 funcs! {
@@ -122,16 +153,16 @@ funcs! {
     SETUP_EXPERIMENT = "fmi2SetupExperiment": INSTANTIATED;
     ENTER_INITIALIZATION_MODE = "fmi2EnterInitializationMode": INSTANTIATED;
     EXIT_INITIALIZATION_MODE = "fmi2ExitInitializationMode": INIT;
-    TERMINATE = "fmi2Terminate": STEP_COMPLETE | STEP_FAILED;
+    TERMINATE = "fmi2Terminate": STEP_COMPLETE | STEP_FAILED | ME;
     RESET = "fmi2Reset": FREE_LIKE;
     GET_REAL = "fmi2GetReal": GET_LIKE;
     GET_INTEGER = "fmi2GetInteger": GET_LIKE;
     GET_BOOLEAN = "fmi2GetBoolean": GET_LIKE;
     GET_STRING = "fmi2GetString": GET_LIKE;
-    SET_REAL = "fmi2SetReal": INSTANTIATED | INIT | STEP_COMPLETE;
-    SET_INTEGER = "fmi2SetInteger": INSTANTIATED | INIT | STEP_COMPLETE;
-    SET_BOOLEAN = "fmi2SetBoolean": INSTANTIATED | INIT | STEP_COMPLETE;
-    SET_STRING = "fmi2SetString": INSTANTIATED | INIT | STEP_COMPLETE;
+    SET_REAL = "fmi2SetReal": SET_LIKE;
+    SET_INTEGER = "fmi2SetInteger": SET_LIKE;
+    SET_BOOLEAN = "fmi2SetBoolean": SET_LIKE;
+    SET_STRING = "fmi2SetString": SET_LIKE;
     GET_FMU_STATE = "fmi2GetFMUstate": FREE_LIKE;
     SET_FMU_STATE = "fmi2SetFMUstate": FREE_LIKE;
     FREE_FMU_STATE = "fmi2FreeFMUstate": FREE_LIKE;
@@ -149,6 +180,18 @@ funcs! {
     GET_INTEGER_STATUS = "fmi2GetIntegerStatus": STATUS_LIKE;
     GET_BOOLEAN_STATUS = "fmi2GetBooleanStatus": STATUS_LIKE;
     GET_STRING_STATUS = "fmi2GetStringStatus": STATUS_LIKE;
+    // Model Exchange (FMI 2.0 section 3.2.3).
+    ENTER_EVENT_MODE = "fmi2EnterEventMode": ME;
+    NEW_DISCRETE_STATES = "fmi2NewDiscreteStates": EVENT;
+    ENTER_CONTINUOUS_TIME_MODE = "fmi2EnterContinuousTimeMode": EVENT;
+    COMPLETED_INTEGRATOR_STEP = "fmi2CompletedIntegratorStep": CONTINUOUS;
+    SET_TIME = "fmi2SetTime": ME;
+    SET_CONTINUOUS_STATES = "fmi2SetContinuousStates": CONTINUOUS;
+    GET_DERIVATIVES = "fmi2GetDerivatives": INIT | ME | TERMINATED | ERROR;
+    GET_EVENT_INDICATORS = "fmi2GetEventIndicators": INIT | ME | TERMINATED | ERROR;
+    GET_CONTINUOUS_STATES = "fmi2GetContinuousStates": INIT | ME | TERMINATED | ERROR;
+    GET_NOMINALS_OF_CONTINUOUS_STATES = "fmi2GetNominalsOfContinuousStates":
+        INSTANTIATED | INIT | ME | TERMINATED | ERROR;
 }
 
 /// The FMI 3.0 co-simulation functions (section 4.2 of FMI 3.0.2), on the same states: FMI 3.0's

@@ -141,6 +141,30 @@ impl<M: 'static> Table<M> {
         )
     }
 
+    /// The derivative of a continuous state (Model Exchange): a continuous Real local, read
+    /// only. `dependencies.step`: the inputs and states it depends on (ModelStructure
+    /// `<Derivatives>`); `dependencies.init`: the inputs and parameters it depends on in
+    /// Initialization Mode. The state it belongs to is named in
+    /// [`Model::CONTINUOUS_STATES`](crate::model::Model::CONTINUOUS_STATES).
+    pub fn derivative(
+        &mut self,
+        name: &'static str,
+        unit: Option<&'static str>,
+        description: &'static str,
+        dependencies: Dependencies,
+        get: fn(&M) -> f64,
+    ) -> u32 {
+        self.push(
+            name,
+            Causality::Local,
+            Variability::Continuous,
+            unit,
+            description,
+            dependencies,
+            Access::Real { get, set: None },
+        )
+    }
+
     pub fn finish(self) -> Variables<M> {
         self.vars
     }

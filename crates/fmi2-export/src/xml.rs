@@ -10,7 +10,9 @@ use quick_xml::Writer;
 
 use super::instance::type_name;
 use super::log::LOG_CATEGORIES;
-use super::model::{Access, Causality, Dependencies, Model, Names, Variability, Variable};
+use super::model::{
+    Access, Causality, ContinuousState, Dependencies, Model, Names, Variability, Variable,
+};
 use super::units;
 
 /// Default experiment of every exported model.
@@ -184,18 +186,74 @@ pub fn check_table<M: Model>() -> Result<(), XmlError> {
             units::base_unit(u)
                 .map_err(|e| XmlError(format!("{}: {}: {e}", M::MODEL_IDENTIFIER, v.name)))?;
         }
-        check_dependencies(vars, v)
+        check_dependencies(vars, v, M::CONTINUOUS_STATES)
             .map_err(|e| XmlError(format!("{}: {}", M::MODEL_IDENTIFIER, e.0)))?;
+    }
+    check_states(vars, M::CONTINUOUS_STATES)
+        .map_err(|e| XmlError(format!("{}: {}", M::MODEL_IDENTIFIER, e.0)))
+}
+
+/// The continuous states of a Model Exchange model name continuous Real variables of the table:
+/// each state an output or a local, each derivative a local, none of them twice.
+pub fn check_states<M>(vars: &[Variable<M>], states: &[ContinuousState]) -> Result<(), XmlError> {
+    let continuous_real = |name: &str, causalities: &[Causality]| {
+        vars.iter().any(|v| {
+            v.name == name
+                && matches!(v.access, Access::Real { .. })
+                && v.variability == Variability::Continuous
+                && causalities.contains(&v.causality)
+        })
+    };
+    for (i, s) in states.iter().enumerate() {
+        if !continuous_real(s.state, &[Causality::Output, Causality::Local]) {
+            return Err(XmlError(format!(
+                "continuous state {} is not a continuous Real output or local of the table",
+                s.state
+            )));
+        }
+        if !continuous_real(s.derivative, &[Causality::Local]) {
+            return Err(XmlError(format!(
+                "derivative {} of state {} is not a continuous Real local of the table",
+                s.derivative, s.state
+            )));
+        }
+        let names = [s.state, s.derivative];
+        if states[..i]
+            .iter()
+            .any(|o| names.contains(&o.state) || names.contains(&o.derivative))
+            || s.state == s.derivative
+        {
+            return Err(XmlError(format!(
+                "continuous state {} or its derivative {} is named twice",
+                s.state, s.derivative
+            )));
+        }
     }
     Ok(())
 }
 
-/// Whether `v` is listed in `<InitialUnknowns>` (FMI 2.0 section 2.2.8: outputs with
-/// `initial = "approx"` or `"calculated"`, and calculated parameters; these models declare no
-/// continuous states, so no state or derivative is one).
+/// Whether `v` is the derivative of one of `states`.
+pub(crate) fn is_derivative<M>(v: &Variable<M>, states: &[ContinuousState]) -> bool {
+    states.iter().any(|s| s.derivative == v.name)
+}
+
+/// Whether `v` is one of `states`.
+pub(crate) fn is_state<M>(v: &Variable<M>, states: &[ContinuousState]) -> bool {
+    states.iter().any(|s| s.state == v.name)
+}
+
+/// Whether `v` is listed in `<InitialUnknowns>` as an output or a calculated parameter (FMI
+/// 2.0 section 2.2.8: outputs with `initial = "approx"` or `"calculated"`, and calculated
+/// parameters). A Model Exchange model's state derivatives are initial unknowns too
+/// ([`initial_unknown_of`]); its states are outputs here, so already listed.
 pub(crate) fn initial_unknown<M>(v: &Variable<M>) -> bool {
     (v.causality == Causality::Output && initial_attr(v) == Some("calculated"))
         || v.causality == Causality::CalculatedParameter
+}
+
+/// [`initial_unknown`], or a derivative of one of `states`.
+pub(crate) fn initial_unknown_of<M>(v: &Variable<M>, states: &[ContinuousState]) -> bool {
+    initial_unknown(v) || is_derivative(v, states)
 }
 
 /// A known of Initialization Mode: an input or a variable with `initial = "exact"`.
@@ -203,21 +261,33 @@ fn initial_known<M>(v: &Variable<M>) -> bool {
     v.causality == Causality::Input || initial_attr(v) == Some("exact")
 }
 
-/// The declared dependencies of `v` (in table `vars`) name variables of the table of the right kind: inputs at
-/// communication points, knowns in Initialization Mode (inputs only for outputs, parameters
-/// only for calculated parameters), and only for the unknowns of each list.
-pub fn check_dependencies<M>(vars: &[Variable<M>], v: &Variable<M>) -> Result<(), XmlError> {
+/// The declared dependencies of `v` (in table `vars`, whose continuous states are `states`)
+/// name variables of the table of the right kind: inputs at communication points (inputs and
+/// states for a state derivative), knowns in Initialization Mode (inputs only for outputs,
+/// parameters only for calculated parameters), and only for the unknowns of each list.
+pub fn check_dependencies<M>(
+    vars: &[Variable<M>],
+    v: &Variable<M>,
+    states: &[ContinuousState],
+) -> Result<(), XmlError> {
     let fail = |m: String| Err(XmlError(format!("{}: {m}", v.name)));
     let deps = v.dependencies;
-    if v.causality != Causality::Output && !deps.step.is_empty() {
-        return fail("only outputs have dependencies at communication points".into());
+    let derivative = is_derivative(v, states);
+    if v.causality != Causality::Output && !derivative && !deps.step.is_empty() {
+        return fail(
+            "only outputs and state derivatives have dependencies at communication points".into(),
+        );
     }
-    if !initial_unknown(v) && !deps.init.is_empty() {
+    if !initial_unknown_of(v, states) && !deps.init.is_empty() {
         return fail("only initial unknowns have dependencies in Initialization Mode".into());
     }
     for name in Dependencies::names(deps.step) {
         match vars.iter().find(|d| d.name == name) {
             Some(d) if d.causality == Causality::Input => {}
+            Some(d) if derivative && is_state(d, states) => {}
+            Some(_) if derivative => {
+                return fail(format!("dependency {name} is neither an input nor a state"))
+            }
             Some(_) => return fail(format!("dependency {name} is not an input")),
             None => return fail(format!("dependency {name} is not a variable")),
         }
@@ -390,23 +460,63 @@ pub(crate) struct Unknown {
     pub(crate) dependencies: Vec<usize>,
 }
 
-/// The unknowns of `<ModelStructure>` of table `vars`: the outputs with their dependencies at
-/// communication points, then the initial unknowns ([`initial_unknown`]) with theirs in
-/// Initialization Mode, each in table order.
-pub(crate) fn unknowns<M>(vars: &[Variable<M>]) -> (Vec<Unknown>, Vec<Unknown>) {
-    let list = |keep: fn(&Variable<M>) -> bool, names: fn(&Dependencies) -> Names| {
-        (0..vars.len())
-            .filter(|&i| keep(&vars[i]))
-            .map(|i| Unknown {
-                index: i,
-                dependencies: dependency_indices(vars, names(&vars[i].dependencies)),
-            })
-            .collect::<Vec<_>>()
+/// The unknowns of `<ModelStructure>`, each list in table order.
+pub(crate) struct Structure {
+    /// The outputs with their dependencies at communication points; an output that is a
+    /// continuous state also depends on itself (a state is a known of Model Exchange).
+    pub(crate) outputs: Vec<Unknown>,
+    /// The state derivatives, in the order of the state vector, with the inputs and states
+    /// they depend on (empty for a co-simulation-only model).
+    pub(crate) derivatives: Vec<Unknown>,
+    /// The initial unknowns ([`initial_unknown_of`]) with their dependencies in
+    /// Initialization Mode.
+    pub(crate) initial_unknowns: Vec<Unknown>,
+}
+
+/// The [`Structure`] of `M`'s table.
+pub(crate) fn structure<M: Model>() -> Structure {
+    let vars = M::variables();
+    let states = M::CONTINUOUS_STATES;
+    let unknown = |i: usize, names: Names| Unknown {
+        index: i,
+        dependencies: dependency_indices(vars, names),
     };
-    (
-        list(|v| v.causality == Causality::Output, |d| d.step),
-        list(initial_unknown, |d| d.init),
-    )
+    let outputs = (0..vars.len())
+        .filter(|&i| vars[i].causality == Causality::Output)
+        .map(|i| {
+            let mut u = unknown(i, vars[i].dependencies.step);
+            if is_state(&vars[i], states) {
+                u.dependencies.push(i);
+                u.dependencies.sort_unstable();
+                u.dependencies.dedup();
+            }
+            u
+        })
+        .collect();
+    let derivatives = states
+        .iter()
+        .filter_map(|s| vars.iter().position(|v| v.name == s.derivative))
+        .map(|i| unknown(i, vars[i].dependencies.step))
+        .collect();
+    let initial_unknowns = (0..vars.len())
+        .filter(|&i| initial_unknown_of(&vars[i], states))
+        .map(|i| unknown(i, vars[i].dependencies.init))
+        .collect();
+    Structure {
+        outputs,
+        derivatives,
+        initial_unknowns,
+    }
+}
+
+/// The 0-based index in `vars` of the state whose derivative is `v`, if it is one.
+pub(crate) fn state_of<M>(
+    vars: &[Variable<M>],
+    v: &Variable<M>,
+    states: &[ContinuousState],
+) -> Option<usize> {
+    let s = states.iter().find(|s| s.derivative == v.name)?;
+    vars.iter().position(|o| o.name == s.state)
 }
 
 /// `modelDescription.xml` of model `M`.
@@ -419,6 +529,21 @@ pub fn model_description<M: Model>() -> Result<String, XmlError> {
     let mut root = root_attributes::<M>("2.0", "guid");
     root.push(("numberOfEventIndicators", "0"));
     x.start("fmiModelDescription", &root)?;
+    if !M::CONTINUOUS_STATES.is_empty() {
+        x.empty(
+            "ModelExchange",
+            &[
+                ("modelIdentifier", M::MODEL_IDENTIFIER),
+                ("needsExecutionTool", "false"),
+                ("completedIntegratorStepNotNeeded", "true"),
+                ("canBeInstantiatedOnlyOncePerProcess", "false"),
+                ("canNotUseMemoryManagementFunctions", "true"),
+                ("canGetAndSetFMUstate", "true"),
+                ("canSerializeFMUstate", "true"),
+                ("providesDirectionalDerivative", "false"),
+            ],
+        )?;
+    }
     x.empty(
         "CoSimulation",
         &[
@@ -444,16 +569,29 @@ pub fn model_description<M: Model>() -> Result<String, XmlError> {
         let vr = v.vr.to_string();
         x.start("ScalarVariable", &variable_attributes(v, &vr))?;
         let start = start_value(v, &default);
-        x.empty(type_name(&v.access), &type_attributes(v, &start))?;
+        let mut attrs = type_attributes(v, &start);
+        let state = state_of(vars, v, M::CONTINUOUS_STATES).map(|i| (i + 1).to_string());
+        if let Some(state) = &state {
+            attrs.push(("derivative", state));
+        }
+        x.empty(type_name(&v.access), &attrs)?;
         x.end("ScalarVariable")?;
     }
     x.end("ModelVariables")?;
 
-    // No <Derivatives>: the models declare no continuous states (a co-simulation FMU need not
-    // expose them, section 2.2.8). Indices and dependencies are 1-based.
-    let (outputs, initial_unknowns) = unknowns(vars);
+    // <Derivatives> only for a Model Exchange model (a co-simulation FMU need not expose its
+    // states, section 2.2.8). Indices and dependencies are 1-based.
+    let Structure {
+        outputs,
+        derivatives,
+        initial_unknowns,
+    } = structure::<M>();
     x.start("ModelStructure", &[])?;
-    for (list, container) in [(outputs, "Outputs"), (initial_unknowns, "InitialUnknowns")] {
+    for (list, container) in [
+        (outputs, "Outputs"),
+        (derivatives, "Derivatives"),
+        (initial_unknowns, "InitialUnknowns"),
+    ] {
         if list.is_empty() {
             continue;
         }

@@ -34,8 +34,8 @@ mod generate {
     use crate::model::{Access, Model, Variable};
     use crate::xml::{
         check_table, default_experiment, log_categories, number_list, root_attributes, start_value,
-        table_units, type_attributes, unit_definitions, unknowns, variable_attributes, Xml,
-        XmlError,
+        state_of, structure, table_units, type_attributes, unit_definitions, variable_attributes,
+        Structure, Xml, XmlError,
     };
 
     /// The unit of [`TIME_NAME`], declared in `<UnitDefinitions>` whether or not the table uses it.
@@ -121,15 +121,27 @@ mod generate {
                     .into_iter()
                     .map(|(k, val)| (if k == "unit" { "declaredType" } else { k }, val)),
             );
+            let state = state_of(vars, v, M::CONTINUOUS_STATES).map(|i| vars[i].vr.to_string());
+            if let Some(state) = &state {
+                attrs.push(("derivative", state));
+            }
             x.empty(type_element(&v.access), &attrs)?;
         }
         x.end("ModelVariables")?;
 
-        // Value references instead of FMI 2.0's 1-based indices; no ContinuousStateDerivative
-        // (no continuous states declared), no EventIndicator (no event mode).
-        let (outputs, initial_unknowns) = unknowns(vars);
+        // Value references instead of FMI 2.0's 1-based indices; ContinuousStateDerivative only
+        // for a Model Exchange model, no EventIndicator (no event indicators, no event mode).
+        let Structure {
+            outputs,
+            derivatives,
+            initial_unknowns,
+        } = structure::<M>();
         x.start("ModelStructure", &[])?;
-        for (list, element) in [(outputs, "Output"), (initial_unknowns, "InitialUnknown")] {
+        for (list, element) in [
+            (outputs, "Output"),
+            (derivatives, "ContinuousStateDerivative"),
+            (initial_unknowns, "InitialUnknown"),
+        ] {
             for u in list {
                 let vr = vars[u.index].vr.to_string();
                 let deps = number_list(u.dependencies.iter().map(|&i| vars[i].vr as usize));

@@ -141,7 +141,7 @@ fn wrong_dependencies_are_refused() {
             var(2, "y", C::Output, V::Continuous, &[], &[]),
             var(3, "w", causality, V::Fixed, step, init),
         ];
-        xml::check_dependencies(&vars, &vars[3]).map_err(|e| e.0)
+        xml::check_dependencies(&vars, &vars[3], &[]).map_err(|e| e.0)
     };
     let output = |step, init| {
         let vars = [
@@ -150,7 +150,7 @@ fn wrong_dependencies_are_refused() {
             var(2, "y", C::Output, V::Continuous, &[], &[]),
             var(3, "w", C::Output, V::Continuous, step, init),
         ];
-        xml::check_dependencies(&vars, &vars[3]).map_err(|e| e.0)
+        xml::check_dependencies(&vars, &vars[3], &[]).map_err(|e| e.0)
     };
     assert_eq!(output(&[&["u"]], &[&["u", "p"]]), Ok(()));
     assert_eq!(
@@ -176,7 +176,48 @@ fn wrong_dependencies_are_refused() {
     );
     assert_eq!(
         check(C::CalculatedParameter, &[&["u"]], &[]),
-        Err("w: only outputs have dependencies at communication points".into())
+        Err(
+            "w: only outputs and state derivatives have dependencies at communication points"
+                .into()
+        )
+    );
+    // A state derivative (Model Exchange): inputs and states at communication points, knowns in
+    // Initialization Mode; neither a parameter nor an output that is not a state.
+    let derivative = |step, init| {
+        use fmi2_export::model::ContinuousState;
+        let vars = [
+            var(0, "u", C::Input, V::Continuous, &[], &[]),
+            var(1, "p", C::Parameter, V::Fixed, &[], &[]),
+            var(2, "y", C::Output, V::Continuous, &[], &[]),
+            var(3, "w", C::Local, V::Continuous, step, init),
+            var(4, "x", C::Output, V::Continuous, &[], &[]),
+        ];
+        let states = [ContinuousState {
+            state: "x",
+            derivative: "w",
+        }];
+        xml::check_dependencies(&vars, &vars[3], &states).map_err(|e| e.0)
+    };
+    assert_eq!(derivative(&[&["u", "x"]], &[&["u", "p"]]), Ok(()));
+    assert_eq!(
+        derivative(&[&["p"]], &[]),
+        Err("w: dependency p is neither an input nor a state".into())
+    );
+    assert_eq!(
+        derivative(&[&["y"]], &[]),
+        Err("w: dependency y is neither an input nor a state".into())
+    );
+    assert_eq!(
+        derivative(&[], &[&["y"]]),
+        Err("w: initialization dependency y is neither an input nor a variable with initial = exact".into())
+    );
+    // Without the state the local is no derivative, and has no dependencies at all.
+    assert_eq!(
+        check(C::Local, &[&["u"]], &[]),
+        Err(
+            "w: only outputs and state derivatives have dependencies at communication points"
+                .into()
+        )
     );
 }
 

@@ -1,0 +1,311 @@
+//! The plant as a Model Exchange FMU (FMI 2.0 chapter 3) through the exported C API: the
+//! lifecycle of Event and Continuous-Time Mode, the states and derivatives a master's integrator
+//! sees, what is refused, and the derivatives integrated by classical RK4 here reproducing the
+//! co-simulation step bit for bit (no hidden integrator: the derivatives are the plant's).
+
+mod common;
+
+use common::*;
+use quadrotor_fmu::models::{Controller, Plant};
+
+const N: usize = 16;
+
+/// A Model Exchange instance of the plant, logging on.
+fn me_plant() -> Fmu {
+    let (c, log, callbacks) = instantiate_raw(Plant::GUID, fmi2ModelExchange, true);
+    assert!(!c.is_null(), "{:?}", log.take());
+    log.take();
+    Fmu {
+        c,
+        log,
+        callbacks,
+        t: 0.0,
+    }
+}
+
+/// Through initialization into Event Mode (`set` applied in Initialization Mode), then into
+/// Continuous-Time Mode.
+fn to_continuous_time(f: &Fmu, set: &[(&str, f64)]) {
+    unsafe {
+        assert_eq!(
+            fmi2SetupExperiment(f.c, fmi2False, 0.0, 0.0, fmi2False, 0.0),
+            OK
+        );
+        assert_eq!(fmi2EnterInitializationMode(f.c), OK);
+        for (name, v) in set {
+            assert_eq!(f.set_real(vr::<Plant>(name), *v), OK, "{name}");
+        }
+        assert_eq!(fmi2ExitInitializationMode(f.c), OK);
+        let mut info = fmi2EventInfo {
+            newDiscreteStatesNeeded: fmi2True,
+            terminateSimulation: fmi2True,
+            nominalsOfContinuousStatesChanged: fmi2True,
+            valuesOfContinuousStatesChanged: fmi2True,
+            nextEventTimeDefined: fmi2True,
+            nextEventTime: 1.0,
+        };
+        assert_eq!(fmi2NewDiscreteStates(f.c, &mut info), OK);
+        assert_eq!(info, fmi2EventInfo::default(), "nothing discrete happens");
+        assert_eq!(fmi2EnterContinuousTimeMode(f.c), OK);
+    }
+}
+
+fn states(f: &Fmu) -> [f64; N] {
+    let mut x = [f64::NAN; N];
+    assert_eq!(
+        unsafe { fmi2GetContinuousStates(f.c, x.as_mut_ptr(), N) },
+        OK
+    );
+    x
+}
+
+fn derivatives(f: &Fmu) -> [f64; N] {
+    let mut dx = [f64::NAN; N];
+    assert_eq!(unsafe { fmi2GetDerivatives(f.c, dx.as_mut_ptr(), N) }, OK);
+    dx
+}
+
+fn set_states(f: &Fmu, x: &[f64; N]) -> fmi2Status {
+    unsafe { fmi2SetContinuousStates(f.c, x.as_ptr(), N) }
+}
+
+/// The state vector is the outputs (x … psi_dot, rotor_1 … rotor_4) in the order the XML's
+/// `<Derivatives>` lists them; at the initial hover the derivatives are zero; a thrust step
+/// gives the vertical acceleration `(f − m g)/m` (hand arithmetic: m = 2 kg, f = 2·9.81·1.1,
+/// so ż̇ = 0.981 m/s²) and nothing else moves.
+#[test]
+fn states_are_the_outputs_and_derivatives_follow_the_inputs() {
+    let f = me_plant();
+    to_continuous_time(&f, &[("init.z", 1.5), ("init.vx", 0.25)]);
+    let x = states(&f);
+    let names = [
+        "x",
+        "y",
+        "z",
+        "phi",
+        "theta",
+        "psi",
+        "vx",
+        "vy",
+        "vz",
+        "phi_dot",
+        "theta_dot",
+        "psi_dot",
+        "rotor_1",
+        "rotor_2",
+        "rotor_3",
+        "rotor_4",
+    ];
+    for (i, n) in names.iter().enumerate() {
+        assert_eq!(x[i], f.real(vr::<Plant>(n)), "{n}");
+        assert_eq!(
+            derivatives(&f)[i],
+            f.real(vr::<Plant>(&format!("der({n})"))),
+            "der({n}) by fmi2GetReal"
+        );
+    }
+    assert_eq!((x[2], x[6]), (1.5, 0.25));
+    let dx = derivatives(&f);
+    assert_eq!(dx[0], 0.25, "dx/dt = vx");
+    // Drag: v̇x = −k1/m·vx (k1 = 0.012 N·s/m, m = 2 kg: −0.0015 m/s²).
+    let k1 = f.real(vr::<Plant>("k1"));
+    assert_eq!(dx[6], -k1 / 2.0 * 0.25);
+    let moved = |dx: &[f64; N]| (0..N).filter(|&i| dx[i] != 0.0).collect::<Vec<usize>>();
+    assert_eq!(moved(&dx), [0, 6]);
+    assert_eq!(f.set_real(vr::<Plant>("thrust"), 2.0 * 9.81 * 1.1), OK);
+    let dx = derivatives(&f);
+    assert!((dx[8] - 0.981).abs() < 1e-12, "{}", dx[8]);
+    assert_eq!(moved(&dx), [0, 6, 8]);
+}
+
+/// Classical RK4 at 1 ms over 0.5 s on `fmi2SetContinuousStates` / `fmi2GetDerivatives`,
+/// arithmetic written as `quadcore::Plant::step` writes it, lands on the co-simulation plant's
+/// state bit for bit, with a thrust and a torque step so every body state moves.
+#[test]
+fn rk4_on_the_derivatives_is_the_co_simulation_step_bit_for_bit() {
+    let inputs = [
+        ("thrust", 2.0 * 9.81 * 1.05),
+        ("tau_x", 1.0),
+        ("tau_z", -0.4),
+    ];
+    let me = me_plant();
+    to_continuous_time(&me, &[]);
+    let mut cs = Fmu::initialized::<Plant>();
+    for (name, v) in inputs {
+        assert_eq!(me.set_real(vr::<Plant>(name), v), OK);
+        assert_eq!(cs.set_real(vr::<Plant>(name), v), OK);
+    }
+    let dt = 1e-3;
+    let mut x = states(&me);
+    for k in 0..500 {
+        let stage = |s: &[f64; N]| {
+            assert_eq!(set_states(&me, s), OK);
+            derivatives(&me)
+        };
+        let k1 = stage(&x);
+        let k2 = stage(&std::array::from_fn(|i| x[i] + k1[i] * (0.5 * dt)));
+        let k3 = stage(&std::array::from_fn(|i| x[i] + k2[i] * (0.5 * dt)));
+        let k4 = stage(&std::array::from_fn(|i| x[i] + k3[i] * dt));
+        for i in 0..N {
+            x[i] += (k1[i] + k2[i] * 2.0 + k3[i] * 2.0 + k4[i]) * (dt / 6.0);
+        }
+        unsafe {
+            assert_eq!(fmi2SetTime(me.c, (k + 1) as f64 * dt), OK);
+        }
+        assert_eq!(cs.step(dt), OK);
+    }
+    assert_eq!(set_states(&me, &x), OK);
+    let names = [
+        "x", "y", "z", "phi", "theta", "psi", "vz", "phi_dot", "psi_dot",
+    ];
+    for n in names {
+        let v = vr::<Plant>(n);
+        assert_eq!(me.real(v).to_bits(), cs.real(v).to_bits(), "{n}");
+    }
+    let (z, phi) = (cs.real(vr::<Plant>("z")), cs.real(vr::<Plant>("phi")));
+    assert!(
+        z > 0.05 && phi > 0.05,
+        "z = {z}, phi = {phi}: the plant moves"
+    );
+}
+
+/// The mode functions only where FMI 2.0's table allows them; a co-simulation call on a Model
+/// Exchange instance, and a Model Exchange one on a co-simulation instance, is an illegal
+/// sequence.
+#[test]
+fn illegal_sequences_are_refused() {
+    let f = me_plant();
+    let mut x = [0.0; N];
+    unsafe {
+        assert_eq!(
+            fmi2GetDerivatives(f.c, x.as_mut_ptr(), N),
+            ERROR,
+            "instantiated"
+        );
+    }
+    let f = me_plant();
+    to_continuous_time(&f, &[]);
+    unsafe {
+        assert_eq!(
+            fmi2DoStep(f.c, 0.0, 1e-3, fmi2True),
+            ERROR,
+            "no fmi2DoStep in ME"
+        );
+    }
+    let f = me_plant();
+    to_continuous_time(&f, &[]);
+    unsafe {
+        assert_eq!(fmi2EnterEventMode(f.c), OK);
+        assert_eq!(
+            fmi2SetContinuousStates(f.c, x.as_ptr(), N),
+            ERROR,
+            "event mode"
+        );
+    }
+    let cs = Fmu::initialized::<Plant>();
+    unsafe {
+        assert_eq!(fmi2EnterEventMode(cs.c), ERROR, "co-simulation instance");
+    }
+    let cs = Fmu::initialized::<Plant>();
+    unsafe {
+        assert_eq!(fmi2GetContinuousStates(cs.c, x.as_mut_ptr(), N), ERROR);
+    }
+}
+
+/// Wrong lengths, NULL arrays and non-finite states are refused by name, the states as they
+/// were; a tunable parameter may be set in Event Mode, not in Continuous-Time Mode.
+#[test]
+fn bad_arguments_are_refused() {
+    let f = me_plant();
+    to_continuous_time(&f, &[]);
+    let before = states(&f);
+    let mut x = before;
+    unsafe {
+        assert_eq!(fmi2GetDerivatives(f.c, x.as_mut_ptr(), N - 1), ERROR);
+    }
+    assert!(f
+        .logs()
+        .iter()
+        .any(|r| r.message.contains("15 values for 16")));
+    let f = me_plant();
+    to_continuous_time(&f, &[]);
+    unsafe {
+        assert_eq!(fmi2GetContinuousStates(f.c, std::ptr::null_mut(), N), ERROR);
+    }
+    let f = me_plant();
+    to_continuous_time(&f, &[]);
+    x[4] = f64::NAN;
+    assert_eq!(set_states(&f, &x), ERROR);
+    assert!(f
+        .logs()
+        .iter()
+        .any(|r| r.message.contains("state theta = NaN is not finite")));
+    let f = me_plant();
+    to_continuous_time(&f, &[]);
+    assert_eq!(
+        f.set_real(vr::<Plant>("m"), 2.5),
+        ERROR,
+        "continuous-time mode"
+    );
+    let f = me_plant();
+    to_continuous_time(&f, &[]);
+    unsafe {
+        assert_eq!(fmi2EnterEventMode(f.c), OK);
+    }
+    assert_eq!(f.set_real(vr::<Plant>("m"), 2.5), OK, "event mode");
+    // Before the states are first set, as before a co-simulation plant's first step, the
+    // initial state follows the parameters: the rotors start at the new hover speed.
+    let after = states(&f);
+    assert_eq!(after[..12], before[..12]);
+    assert_eq!(after[12], (2.5 * 9.81 / (4.0 * 8e-6f64)).sqrt());
+    let mut none = [0.0; 0];
+    unsafe {
+        assert_eq!(fmi2GetEventIndicators(f.c, none.as_mut_ptr(), 0), OK);
+        assert_eq!(fmi2GetEventIndicators(f.c, x.as_mut_ptr(), 1), ERROR);
+    }
+}
+
+/// The nominal values: 1 for the body states, the default vehicle's hover speed for the rotors
+/// (√(m g / (4 C_T)) = √(2·9.81/(4·8e-6)) ≈ 783.0 rad/s), already before initialization.
+#[test]
+fn nominals() {
+    let f = me_plant();
+    let mut n = [0.0; N];
+    unsafe {
+        assert_eq!(
+            fmi2GetNominalsOfContinuousStates(f.c, n.as_mut_ptr(), N),
+            OK
+        );
+    }
+    let hover = (2.0 * 9.81 / (4.0 * 8e-6f64)).sqrt();
+    assert!(n[..12].iter().all(|&v| v == 1.0));
+    assert!(n[12..].iter().all(|&v| v == hover), "{n:?}");
+}
+
+/// An FMU state taken in Continuous-Time Mode restores the states; a model without continuous
+/// states cannot be instantiated for Model Exchange.
+#[test]
+fn fmu_state_round_trip_and_refusal() {
+    let f = me_plant();
+    to_continuous_time(&f, &[]);
+    let mut s: fmi2FMUstate = std::ptr::null_mut();
+    let saved = states(&f);
+    unsafe {
+        assert_eq!(fmi2GetFMUstate(f.c, &mut s), OK);
+    }
+    let mut x = saved;
+    x[2] = 3.0;
+    assert_eq!(set_states(&f, &x), OK);
+    assert_eq!(f.real(vr::<Plant>("z")), 3.0);
+    unsafe {
+        assert_eq!(fmi2SetFMUstate(f.c, s), OK);
+        assert_eq!(fmi2FreeFMUstate(f.c, &mut s), OK);
+    }
+    assert_eq!(states(&f), saved);
+    let (c, log, _cb) = instantiate_raw(Controller::GUID, fmi2ModelExchange, true);
+    assert!(c.is_null());
+    assert!(log
+        .take()
+        .iter()
+        .any(|r| r.message.contains("no continuous states")));
+}
