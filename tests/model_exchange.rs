@@ -309,3 +309,97 @@ fn fmu_state_round_trip_and_refusal() {
         .iter()
         .any(|r| r.message.contains("no continuous states")));
 }
+
+/// FMI 3.0's Model Exchange on the same instance type: through `fmi3InstantiateModelExchange`
+/// and Event Mode into Continuous-Time Mode, 16 states, no event indicators, nothing discrete;
+/// the same RK4 as above on `fmi3SetContinuousStates` / `fmi3GetContinuousStateDerivatives`
+/// lands on FMI 2.0's Model Exchange states bit for bit.
+#[test]
+fn fmi3_model_exchange_equals_fmi2() {
+    use quadrotor_fmu::c_api3::*;
+    use quadrotor_fmu::fmi::types3::fmi3Status;
+    const OK3: fmi3Status = fmi3Status::fmi3OK;
+    let token = std::ffi::CString::new(Plant::GUID).unwrap();
+    let c = unsafe {
+        fmi3InstantiateModelExchange(
+            c"me3".as_ptr(),
+            token.as_ptr(),
+            std::ptr::null(),
+            0,
+            0,
+            std::ptr::null_mut(),
+            None,
+        )
+    };
+    assert!(!c.is_null());
+    let thrust = vr::<Plant>("thrust");
+    let tau_y = vr::<Plant>("tau_y");
+    let (mut n, mut ni) = (0usize, 7usize);
+    let mut flags = [true; 5];
+    let mut next = 1.0;
+    unsafe {
+        assert_eq!(fmi3GetNumberOfContinuousStates(c, &mut n), OK3);
+        assert_eq!(fmi3GetNumberOfEventIndicators(c, &mut ni), OK3);
+        assert_eq!((n, ni), (N, 0));
+        assert_eq!(fmi3EnterInitializationMode(c, 0, 0.0, 0.0, 0, 0.0), OK3);
+        assert_eq!(fmi3ExitInitializationMode(c), OK3);
+        let [a, b, d, e, g] = &mut flags;
+        assert_eq!(fmi3UpdateDiscreteStates(c, a, b, d, e, g, &mut next), OK3);
+        assert_eq!((flags, next), ([false; 5], 0.0));
+        assert_eq!(fmi3EnterContinuousTimeMode(c), OK3);
+        assert_eq!(fmi3SetFloat64(c, &thrust, 1, &21.0, 1), OK3);
+        assert_eq!(fmi3SetFloat64(c, &tau_y, 1, &0.3, 1), OK3);
+    }
+    let me2 = me_plant();
+    to_continuous_time(&me2, &[]);
+    assert_eq!(me2.set_real(thrust, 21.0), OK);
+    assert_eq!(me2.set_real(tau_y, 0.3), OK);
+    let dt = 1e-3;
+    let (mut x3, mut x2) = ([0.0; N], states(&me2));
+    unsafe {
+        assert_eq!(fmi3GetContinuousStates(c, x3.as_mut_ptr(), N), OK3);
+    }
+    let rk4 = |x: &mut [f64; N], f: &mut dyn FnMut(&[f64; N]) -> [f64; N]| {
+        let k1 = f(x);
+        let k2 = f(&std::array::from_fn(|i| x[i] + k1[i] * (0.5 * dt)));
+        let k3 = f(&std::array::from_fn(|i| x[i] + k2[i] * (0.5 * dt)));
+        let k4 = f(&std::array::from_fn(|i| x[i] + k3[i] * dt));
+        for i in 0..N {
+            x[i] += (k1[i] + k2[i] * 2.0 + k3[i] * 2.0 + k4[i]) * (dt / 6.0);
+        }
+    };
+    for _ in 0..300 {
+        rk4(&mut x3, &mut |s| {
+            let mut dx = [f64::NAN; N];
+            unsafe {
+                assert_eq!(fmi3SetContinuousStates(c, s.as_ptr(), N), OK3);
+                assert_eq!(
+                    fmi3GetContinuousStateDerivatives(c, dx.as_mut_ptr(), N),
+                    OK3
+                );
+            }
+            dx
+        });
+        rk4(&mut x2, &mut |s| {
+            assert_eq!(set_states(&me2, s), OK);
+            derivatives(&me2)
+        });
+        let (mut enter, mut stop) = (true, true);
+        unsafe {
+            assert_eq!(
+                fmi3CompletedIntegratorStep(c, 1, &mut enter, &mut stop),
+                OK3
+            );
+        }
+        assert!(!enter && !stop);
+    }
+    assert_eq!(x3.map(f64::to_bits), x2.map(f64::to_bits));
+    assert!(x3[4] > 0.01 && x3[0] > 5e-4, "theta and x move: {x3:?}");
+    unsafe {
+        assert_eq!(
+            fmi3DoStep(c, 0.0, dt, 0, &mut false, &mut false, &mut false, &mut 0.0),
+            fmi3Status::fmi3Error
+        );
+        fmi3FreeInstance(c);
+    }
+}

@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription fmiVersion="3.0" modelName="QuadrotorPlant" instantiationToken="{3f9a7b1c-2d4e-4f60-8a1b-9c8d7e6f5a4b}" description="Quadrotor Newton-Euler model (z up) with drag, disturbance inputs and an optional X-configuration rotor mixer" author="Quadrotor FMU developers" version="0.1.0" copyright="Copyright (c) Quadrotor FMU developers" license="MIT OR Apache-2.0" generationTool="quadrotor-fmu 0.1.0" variableNamingConvention="structured">
+  <ModelExchange modelIdentifier="QuadrotorPlant" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canBeInstantiatedOnlyOncePerProcess="false" needsExecutionTool="false" needsCompletedIntegratorStep="false"/>
   <CoSimulation modelIdentifier="QuadrotorPlant" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" hasEventMode="false" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" canBeInstantiatedOnlyOncePerProcess="false" needsExecutionTool="false"/>
   <UnitDefinitions>
     <Unit name="N">

@@ -1,4 +1,4 @@
-//! The exported FMI 3.0 co-simulation C API, over the same instances, variable tables, guard and
+//! The exported FMI 3.0 C API (co-simulation and Model Exchange), over the same instances, variable tables, guard and
 //! state table as FMI 2.0's ([`exports`](super::exports), [`state::fmi3`](super::state::fmi3)).
 //!
 //! What FMI 3.0 changes, and how the glue meets it:
@@ -12,7 +12,10 @@
 //! - `fmi3DoStep` reports `eventHandlingNeeded`, `terminateSimulation` and `earlyReturn` (always
 //!   false: no events, no early return) and `lastSuccessfulTime`;
 //! - the logger is FMI 3.0's `logMessage` (no format; NULL logs nothing);
-//! - Model Exchange, Scheduled Execution, Event Mode, clocks and Configuration Mode are not
+//! - Model Exchange, for a model with continuous states, as FMI 2.0's: Event Mode after
+//!   initialization, Continuous-Time Mode, states, derivatives and nominals; no event
+//!   indicators, nothing discrete;
+//! - Scheduled Execution, Event Mode in co-simulation, clocks and Configuration Mode are not
 //!   provided (`hasEventMode="false"`; `eventModeUsed = true` is refused at instantiation): their
 //!   functions exist, as the standard requires, and are refused in every state.
 #![allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
@@ -338,21 +341,36 @@ pub unsafe fn instantiate_co_simulation_from(
     }
 }
 
-pub unsafe extern "C" fn fmi3InstantiateModelExchange(
-    _instanceName: fmi3String,
-    _instantiationToken: fmi3String,
+/// `fmi3InstantiateModelExchange` over `models`, for a model with continuous states.
+///
+/// # Safety
+/// As `fmi3InstantiateModelExchange`: pointer arguments NULL or valid as FMI 3.0 requires.
+pub unsafe fn instantiate_model_exchange_from(
+    models: &'static [ModelEntry],
+    instanceName: fmi3String,
+    instantiationToken: fmi3String,
     _resourcePath: fmi3String,
     _visible: fmi3BooleanIn,
-    _loggingOn: fmi3BooleanIn,
+    loggingOn: fmi3BooleanIn,
     instanceEnvironment: fmi3InstanceEnvironment,
     logMessage: fmi3LogMessageCallback,
 ) -> fmi3Instance {
-    refuse_interface(
-        "fmi3InstantiateModelExchange",
-        logMessage,
-        instanceEnvironment,
-        "Model Exchange",
-    )
+    // SAFETY: per the master's obligations `instanceName` is NULL or NUL-terminated.
+    let name = unsafe { c_str_or_empty(instanceName) };
+    let logger = Logger::new3(logMessage, instanceEnvironment, loggingOn != 0);
+    // SAFETY: per the master's obligations `instantiationToken` is NULL or NUL-terminated.
+    unsafe {
+        create(
+            models,
+            "fmi3InstantiateModelExchange",
+            logger,
+            name,
+            instantiationToken,
+            "instantiationToken",
+            true,
+            |_| true,
+        )
+    }
 }
 
 pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
@@ -743,7 +761,6 @@ unsupported! {
     fmi3GetOutputDerivatives(_valueReferences: *const fmi3ValueReference, _nValueReferences: usize,
         _orders: *const fmi3Int32, _values: *mut fmi3Float64, _nValues: usize)
         => GET_OUTPUT_DERIVATIVES, "output derivatives (maxOutputDerivativeOrder=0)";
-    fmi3EnterEventMode() => ENTER_EVENT_MODE, "Event Mode";
     fmi3EnterStepMode() => ENTER_STEP_MODE, "Event Mode";
     fmi3EnterConfigurationMode() => ENTER_CONFIGURATION_MODE, "structural parameters";
     fmi3ExitConfigurationMode() => EXIT_CONFIGURATION_MODE, "structural parameters";
@@ -769,24 +786,186 @@ unsupported! {
     fmi3SetShiftFraction(_vr: *const fmi3ValueReference, _n: usize, _counters: *const fmi3UInt64,
         _resolutions: *const fmi3UInt64) => SET_SHIFT_FRACTION, "clocks";
     fmi3EvaluateDiscreteStates() => EVALUATE_DISCRETE_STATES, "Event Mode";
-    fmi3UpdateDiscreteStates(_discreteStatesNeedUpdate: *mut fmi3Boolean,
-        _terminateSimulation: *mut fmi3Boolean, _nominalsOfContinuousStatesChanged: *mut fmi3Boolean,
-        _valuesOfContinuousStatesChanged: *mut fmi3Boolean, _nextEventTimeDefined: *mut fmi3Boolean,
-        _nextEventTime: *mut fmi3Float64) => UPDATE_DISCRETE_STATES, "Event Mode";
-    fmi3EnterContinuousTimeMode() => ENTER_CONTINUOUS_TIME_MODE, "Model Exchange";
-    fmi3CompletedIntegratorStep(_noSetFMUStatePriorToCurrentPoint: fmi3BooleanIn,
-        _enterEventMode: *mut fmi3Boolean, _terminateSimulation: *mut fmi3Boolean)
-        => COMPLETED_INTEGRATOR_STEP, "Model Exchange";
-    fmi3SetTime(_time: fmi3Float64) => SET_TIME, "Model Exchange";
-    fmi3SetContinuousStates(_x: *const fmi3Float64, _n: usize) => SET_CONTINUOUS_STATES, "Model Exchange";
-    fmi3GetContinuousStateDerivatives(_dx: *mut fmi3Float64, _n: usize)
-        => GET_CONTINUOUS_STATE_DERIVATIVES, "Model Exchange";
-    fmi3GetEventIndicators(_z: *mut fmi3Float64, _n: usize) => GET_EVENT_INDICATORS, "Model Exchange";
-    fmi3GetContinuousStates(_x: *mut fmi3Float64, _n: usize) => GET_CONTINUOUS_STATES, "Model Exchange";
-    fmi3GetNominalsOfContinuousStates(_nominals: *mut fmi3Float64, _n: usize)
-        => GET_NOMINALS_OF_CONTINUOUS_STATES, "Model Exchange";
-    fmi3GetNumberOfEventIndicators(_n: *mut usize) => GET_NUMBER_OF_EVENT_INDICATORS, "Model Exchange";
-    fmi3GetNumberOfContinuousStates(_n: *mut usize) => GET_NUMBER_OF_CONTINUOUS_STATES, "Model Exchange";
     fmi3ActivateModelPartition(_clockReference: fmi3ValueReference, _activationTime: fmi3Float64)
         => ACTIVATE_MODEL_PARTITION, "Scheduled Execution";
+}
+
+// ---------------------------------------------------------------------------------------------
+// Model Exchange (FMI 3.0 chapter 3), as FMI 2.0's ([`exports`](super::exports)): an instance
+// made by `fmi3InstantiateModelExchange` goes from Initialization Mode to Event Mode; no event
+// indicators, no discrete states, nominal values that never change.
+// ---------------------------------------------------------------------------------------------
+
+pub unsafe extern "C" fn fmi3EnterEventMode(instance: fmi3Instance) -> fmi3Status {
+    // SAFETY: the master's FMI obligations on `instance`.
+    unsafe { g(instance, &st::ENTER_EVENT_MODE, Instance::enter_event_mode) }
+}
+
+pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
+    instance: fmi3Instance,
+    discreteStatesNeedUpdate: *mut fmi3Boolean,
+    terminateSimulation: *mut fmi3Boolean,
+    nominalsOfContinuousStatesChanged: *mut fmi3Boolean,
+    valuesOfContinuousStatesChanged: *mut fmi3Boolean,
+    nextEventTimeDefined: *mut fmi3Boolean,
+    nextEventTime: *mut fmi3Float64,
+) -> fmi3Status {
+    // SAFETY: the master's FMI obligations on `instance` and the six out-pointers.
+    unsafe {
+        g(instance, &st::UPDATE_DISCRETE_STATES, |i| {
+            let flags = [
+                (discreteStatesNeedUpdate, "discreteStatesNeedUpdate"),
+                (terminateSimulation, "terminateSimulation"),
+                (
+                    nominalsOfContinuousStatesChanged,
+                    "nominalsOfContinuousStatesChanged",
+                ),
+                (
+                    valuesOfContinuousStatesChanged,
+                    "valuesOfContinuousStatesChanged",
+                ),
+                (nextEventTimeDefined, "nextEventTimeDefined"),
+            ];
+            let mut s = Status::Ok;
+            for (p, what) in flags {
+                s = s.max(i.write_out(p, false, what));
+            }
+            s.max(i.write_out(nextEventTime, 0.0, "nextEventTime"))
+        })
+    }
+}
+
+pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(instance: fmi3Instance) -> fmi3Status {
+    // SAFETY: the master's FMI obligations on `instance`.
+    unsafe {
+        g(
+            instance,
+            &st::ENTER_CONTINUOUS_TIME_MODE,
+            Instance::enter_continuous_time_mode,
+        )
+    }
+}
+
+pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
+    instance: fmi3Instance,
+    _noSetFMUStatePriorToCurrentPoint: fmi3BooleanIn,
+    enterEventMode: *mut fmi3Boolean,
+    terminateSimulation: *mut fmi3Boolean,
+) -> fmi3Status {
+    // SAFETY: the master's FMI obligations on `instance` and the two out-pointers.
+    unsafe {
+        g(instance, &st::COMPLETED_INTEGRATOR_STEP, |i| {
+            i.write_out(enterEventMode, false, "enterEventMode")
+                .max(i.write_out(terminateSimulation, false, "terminateSimulation"))
+        })
+    }
+}
+
+pub unsafe extern "C" fn fmi3SetTime(instance: fmi3Instance, time: fmi3Float64) -> fmi3Status {
+    // SAFETY: the master's FMI obligations on `instance`.
+    unsafe { g(instance, &st::SET_TIME, |i| i.set_time(time)) }
+}
+
+pub unsafe extern "C" fn fmi3SetContinuousStates(
+    instance: fmi3Instance,
+    continuousStates: *const fmi3Float64,
+    nContinuousStates: usize,
+) -> fmi3Status {
+    // SAFETY: the master's FMI obligations on `instance` and `continuousStates`.
+    unsafe {
+        g(instance, &st::SET_CONTINUOUS_STATES, |i| {
+            i.set_continuous_states(continuousStates, nContinuousStates)
+        })
+    }
+}
+
+pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(
+    instance: fmi3Instance,
+    derivatives: *mut fmi3Float64,
+    nContinuousStates: usize,
+) -> fmi3Status {
+    // SAFETY: the master's FMI obligations on `instance` and `derivatives`.
+    unsafe {
+        g(instance, &st::GET_CONTINUOUS_STATE_DERIVATIVES, |i| {
+            i.state_array(
+                derivatives,
+                nContinuousStates,
+                "derivatives[]",
+                |s, ctx, dx| s.derivatives(ctx, dx),
+            )
+        })
+    }
+}
+
+pub unsafe extern "C" fn fmi3GetEventIndicators(
+    instance: fmi3Instance,
+    _eventIndicators: *mut fmi3Float64,
+    nEventIndicators: usize,
+) -> fmi3Status {
+    // SAFETY: the master's FMI obligations on `instance`; the array is not accessed (it has no
+    // element).
+    unsafe {
+        g(instance, &st::GET_EVENT_INDICATORS, |i| {
+            i.no_event_indicators(nEventIndicators)
+        })
+    }
+}
+
+pub unsafe extern "C" fn fmi3GetContinuousStates(
+    instance: fmi3Instance,
+    continuousStates: *mut fmi3Float64,
+    nContinuousStates: usize,
+) -> fmi3Status {
+    // SAFETY: the master's FMI obligations on `instance` and `continuousStates`.
+    unsafe {
+        g(instance, &st::GET_CONTINUOUS_STATES, |i| {
+            i.state_array(
+                continuousStates,
+                nContinuousStates,
+                "continuousStates[]",
+                |s, ctx, x| s.continuous_states(ctx, x),
+            )
+        })
+    }
+}
+
+pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(
+    instance: fmi3Instance,
+    nominals: *mut fmi3Float64,
+    nContinuousStates: usize,
+) -> fmi3Status {
+    // SAFETY: the master's FMI obligations on `instance` and `nominals`.
+    unsafe {
+        g(instance, &st::GET_NOMINALS_OF_CONTINUOUS_STATES, |i| {
+            i.state_array(nominals, nContinuousStates, "nominals[]", |s, _, n| {
+                s.nominals(n);
+                Status::Ok
+            })
+        })
+    }
+}
+
+pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(
+    instance: fmi3Instance,
+    nEventIndicators: *mut usize,
+) -> fmi3Status {
+    // SAFETY: the master's FMI obligations on `instance` and `nEventIndicators`.
+    unsafe {
+        g(instance, &st::GET_NUMBER_OF_EVENT_INDICATORS, |i| {
+            i.write_out(nEventIndicators, 0, "nEventIndicators")
+        })
+    }
+}
+
+pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(
+    instance: fmi3Instance,
+    nContinuousStates: *mut usize,
+) -> fmi3Status {
+    // SAFETY: the master's FMI obligations on `instance` and `nContinuousStates`.
+    unsafe {
+        g(instance, &st::GET_NUMBER_OF_CONTINUOUS_STATES, |i| {
+            let n = i.slave.state_count();
+            i.write_out(nContinuousStates, n, "nContinuousStates")
+        })
+    }
 }

@@ -295,7 +295,8 @@ macro_rules! export_fmus {
                 }
         }
 
-        /// The exported FMI 3.0 co-simulation C API (defined by `fmi2_export::export_fmus!`).
+        /// The exported FMI 3.0 C API, co-simulation and Model Exchange (defined by
+        /// `fmi2_export::export_fmus!`).
         #[allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
         pub mod c_api3 {
             use super::MODELS;
@@ -313,9 +314,14 @@ macro_rules! export_fmus {
                 unsafe { $crate::exports3::instantiate_co_simulation_from(MODELS, instanceName, instantiationToken, resourcePath, visible, loggingOn, eventModeUsed, earlyReturnAllowed, requiredIntermediateVariables, nRequiredIntermediateVariables, instanceEnvironment, logMessage, intermediateUpdate) }
             }
 
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3InstantiateModelExchange(instanceName: fmi3String, instantiationToken: fmi3String, resourcePath: fmi3String, visible: fmi3BooleanIn, loggingOn: fmi3BooleanIn, instanceEnvironment: fmi3InstanceEnvironment, logMessage: fmi3LogMessageCallback) -> fmi3Instance {
+                // SAFETY: the master's FMI 3.0 obligations on the arguments, passed on unchanged.
+                unsafe { $crate::exports3::instantiate_model_exchange_from(MODELS, instanceName, instantiationToken, resourcePath, visible, loggingOn, instanceEnvironment, logMessage) }
+            }
+
             $crate::__forward_fmi3! {
         fn fmi3SetDebugLogging(instance: fmi3Instance, loggingOn: fmi3BooleanIn, nCategories: usize, categories: *const fmi3String) -> fmi3Status;
-        fn fmi3InstantiateModelExchange(_instanceName: fmi3String, _instantiationToken: fmi3String, _resourcePath: fmi3String, _visible: fmi3BooleanIn, _loggingOn: fmi3BooleanIn, instanceEnvironment: fmi3InstanceEnvironment, logMessage: fmi3LogMessageCallback) -> fmi3Instance;
         fn fmi3InstantiateScheduledExecution(_instanceName: fmi3String, _instantiationToken: fmi3String, _resourcePath: fmi3String, _visible: fmi3BooleanIn, _loggingOn: fmi3BooleanIn, instanceEnvironment: fmi3InstanceEnvironment, logMessage: fmi3LogMessageCallback, _clockUpdate: fmi3ClockUpdateCallback, _lockPreemption: fmi3PreemptionCallback, _unlockPreemption: fmi3PreemptionCallback) -> fmi3Instance;
         fn fmi3FreeInstance(instance: fmi3Instance);
         fn fmi3EnterInitializationMode(instance: fmi3Instance, _toleranceDefined: fmi3BooleanIn, _tolerance: fmi3Float64, startTime: fmi3Float64, _stopTimeDefined: fmi3BooleanIn, _stopTime: fmi3Float64) -> fmi3Status;

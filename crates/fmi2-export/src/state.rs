@@ -194,18 +194,19 @@ funcs! {
         INSTANTIATED | INIT | ME | TERMINATED | ERROR;
 }
 
-/// The FMI 3.0 co-simulation functions (section 4.2 of FMI 3.0.2), on the same states: FMI 3.0's
-/// Step Mode is [`State::StepComplete`]; an instance made with `eventModeUsed = false` (the
-/// only kind the glue makes: `hasEventMode="false"`) never enters Event, Configuration or
-/// Reconfiguration Mode, so the functions of those modes, of Model Exchange, of Scheduled
+/// The FMI 3.0 functions (co-simulation, section 4.2 of FMI 3.0.2, and Model Exchange, section
+/// 3.2), on the same states: FMI 3.0's Step Mode is [`State::StepComplete`]; a co-simulation
+/// instance is made with `eventModeUsed = false` (the only kind the glue makes:
+/// `hasEventMode="false"`), so only a Model Exchange instance enters Event Mode; none enters
+/// Configuration or Reconfiguration Mode, so the functions of those modes, of Scheduled
 /// Execution and of clocks are allowed in no state (mask 0).
 pub mod fmi3 {
     use super::*;
 
     const STEP: u16 = STEP_COMPLETE;
-    const GET_LIKE3: u16 = INIT | STEP | TERMINATED | ERROR;
-    const SET_LIKE3: u16 = INSTANTIATED | INIT | STEP;
-    const FREE_LIKE3: u16 = INSTANTIATED | INIT | STEP | TERMINATED | ERROR;
+    const GET_LIKE3: u16 = INIT | STEP | TERMINATED | ERROR | ME;
+    const SET_LIKE3: u16 = INSTANTIATED | INIT | STEP | ME;
+    const FREE_LIKE3: u16 = INSTANTIATED | INIT | STEP | TERMINATED | ERROR | ME;
     const NEVER: u16 = 0;
 
     funcs! {
@@ -214,8 +215,8 @@ pub mod fmi3 {
         FREE_INSTANCE = "fmi3FreeInstance": FREE_LIKE3 | State::Fatal.bit();
         ENTER_INITIALIZATION_MODE = "fmi3EnterInitializationMode": INSTANTIATED;
         EXIT_INITIALIZATION_MODE = "fmi3ExitInitializationMode": INIT;
-        ENTER_EVENT_MODE = "fmi3EnterEventMode": NEVER;
-        TERMINATE = "fmi3Terminate": STEP;
+        ENTER_EVENT_MODE = "fmi3EnterEventMode": ME;
+        TERMINATE = "fmi3Terminate": STEP | ME;
         RESET = "fmi3Reset": FREE_LIKE3;
         GET_FLOAT64 = "fmi3GetFloat64": GET_LIKE3;
         GET_INT32 = "fmi3GetInt32": GET_LIKE3;
@@ -254,8 +255,8 @@ pub mod fmi3 {
         SERIALIZED_FMU_STATE_SIZE = "fmi3SerializedFMUStateSize": FREE_LIKE3;
         SERIALIZE_FMU_STATE = "fmi3SerializeFMUState": FREE_LIKE3;
         DESERIALIZE_FMU_STATE = "fmi3DeserializeFMUState": FREE_LIKE3;
-        GET_DIRECTIONAL_DERIVATIVE = "fmi3GetDirectionalDerivative": INIT | STEP | TERMINATED | ERROR;
-        GET_ADJOINT_DERIVATIVE = "fmi3GetAdjointDerivative": INIT | STEP | TERMINATED | ERROR;
+        GET_DIRECTIONAL_DERIVATIVE = "fmi3GetDirectionalDerivative": GET_LIKE3;
+        GET_ADJOINT_DERIVATIVE = "fmi3GetAdjointDerivative": GET_LIKE3;
         ENTER_CONFIGURATION_MODE = "fmi3EnterConfigurationMode": NEVER;
         EXIT_CONFIGURATION_MODE = "fmi3ExitConfigurationMode": NEVER;
         GET_INTERVAL_DECIMAL = "fmi3GetIntervalDecimal": NEVER;
@@ -267,18 +268,20 @@ pub mod fmi3 {
         SET_SHIFT_DECIMAL = "fmi3SetShiftDecimal": NEVER;
         SET_SHIFT_FRACTION = "fmi3SetShiftFraction": NEVER;
         EVALUATE_DISCRETE_STATES = "fmi3EvaluateDiscreteStates": NEVER;
-        UPDATE_DISCRETE_STATES = "fmi3UpdateDiscreteStates": NEVER;
-        // Model Exchange.
-        ENTER_CONTINUOUS_TIME_MODE = "fmi3EnterContinuousTimeMode": NEVER;
-        COMPLETED_INTEGRATOR_STEP = "fmi3CompletedIntegratorStep": NEVER;
-        SET_TIME = "fmi3SetTime": NEVER;
-        SET_CONTINUOUS_STATES = "fmi3SetContinuousStates": NEVER;
-        GET_CONTINUOUS_STATE_DERIVATIVES = "fmi3GetContinuousStateDerivatives": NEVER;
-        GET_EVENT_INDICATORS = "fmi3GetEventIndicators": NEVER;
-        GET_CONTINUOUS_STATES = "fmi3GetContinuousStates": NEVER;
-        GET_NOMINALS_OF_CONTINUOUS_STATES = "fmi3GetNominalsOfContinuousStates": NEVER;
-        GET_NUMBER_OF_EVENT_INDICATORS = "fmi3GetNumberOfEventIndicators": NEVER;
-        GET_NUMBER_OF_CONTINUOUS_STATES = "fmi3GetNumberOfContinuousStates": NEVER;
+        UPDATE_DISCRETE_STATES = "fmi3UpdateDiscreteStates": EVENT;
+        // Model Exchange (section 3.2 of FMI 3.0.2), as FMI 2.0's.
+        ENTER_CONTINUOUS_TIME_MODE = "fmi3EnterContinuousTimeMode": EVENT;
+        COMPLETED_INTEGRATOR_STEP = "fmi3CompletedIntegratorStep": CONTINUOUS;
+        SET_TIME = "fmi3SetTime": ME;
+        SET_CONTINUOUS_STATES = "fmi3SetContinuousStates": CONTINUOUS;
+        GET_CONTINUOUS_STATE_DERIVATIVES = "fmi3GetContinuousStateDerivatives":
+            INIT | ME | TERMINATED | ERROR;
+        GET_EVENT_INDICATORS = "fmi3GetEventIndicators": INIT | ME | TERMINATED | ERROR;
+        GET_CONTINUOUS_STATES = "fmi3GetContinuousStates": INIT | ME | TERMINATED | ERROR;
+        GET_NOMINALS_OF_CONTINUOUS_STATES = "fmi3GetNominalsOfContinuousStates":
+            INSTANTIATED | INIT | ME | TERMINATED | ERROR;
+        GET_NUMBER_OF_EVENT_INDICATORS = "fmi3GetNumberOfEventIndicators": FREE_LIKE3;
+        GET_NUMBER_OF_CONTINUOUS_STATES = "fmi3GetNumberOfContinuousStates": FREE_LIKE3;
         ENTER_STEP_MODE = "fmi3EnterStepMode": NEVER;
         GET_OUTPUT_DERIVATIVES = "fmi3GetOutputDerivatives": STEP | TERMINATED | ERROR;
         DO_STEP = "fmi3DoStep": STEP;

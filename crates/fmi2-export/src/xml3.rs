@@ -67,6 +67,21 @@ mod generate {
             "fmiModelDescription",
             &root_attributes::<M>("3.0", "instantiationToken"),
         )?;
+        if !M::CONTINUOUS_STATES.is_empty() {
+            x.empty(
+                "ModelExchange",
+                &[
+                    ("modelIdentifier", M::MODEL_IDENTIFIER),
+                    ("canGetAndSetFMUState", "true"),
+                    ("canSerializeFMUState", "true"),
+                    ("providesDirectionalDerivatives", "false"),
+                    ("providesAdjointDerivatives", "false"),
+                    ("canBeInstantiatedOnlyOncePerProcess", "false"),
+                    ("needsExecutionTool", "false"),
+                    ("needsCompletedIntegratorStep", "false"),
+                ],
+            )?;
+        }
         x.empty(
             "CoSimulation",
             &[

@@ -351,7 +351,7 @@ fn instantiation_refusals() {
         assert_eq!(fmi3GetFloat32(c, &0, 1, &mut 0.0, 1), ERR3);
         fmi3FreeInstance(c);
     }
-    // Model Exchange and Scheduled Execution: NULL, with the reason logged.
+    // Model Exchange for a model without continuous states: NULL, with the reason logged.
     let log: Box<Log3> = Box::default();
     let env = &*log as *const Log3 as *mut c_void;
     let token = CString::new(Integrator::GUID).unwrap();
@@ -369,11 +369,11 @@ fn instantiation_refusals() {
     assert!(me.is_null());
     assert!(log.lock().unwrap()[0]
         .2
-        .contains("Model Exchange is not supported"));
+        .contains("has no continuous states: co-simulation only"));
 }
 
 #[test]
-fn functions_of_modes_never_entered_are_illegal_in_every_state() {
+fn functions_of_modes_a_co_simulation_instance_never_enters_are_illegal() {
     let mut f = Fmu3::new::<Integrator>();
     unsafe {
         assert_eq!(fmi3EnterEventMode(f.c), ERR3);
@@ -406,10 +406,21 @@ fn functions_of_modes_never_entered_are_illegal_in_every_state() {
         "{}",
         g.messages()
     );
+    // Event Mode and time are Model Exchange's only (a co-simulation instance never enters
+    // its states); clocks and Configuration Mode nobody's.
     for state in fmi2_export::state::State::ALL {
         for f in [
             &fmi2_export::state::fmi3::ENTER_EVENT_MODE,
             &fmi2_export::state::fmi3::SET_TIME,
+        ] {
+            assert_eq!(
+                f.allowed_in(state),
+                state.model_exchange_only(),
+                "{} in {state:?}",
+                f.name
+            );
+        }
+        for f in [
             &fmi2_export::state::fmi3::GET_CLOCK,
             &fmi2_export::state::fmi3::ENTER_CONFIGURATION_MODE,
         ] {
