@@ -67,6 +67,8 @@ struct ModelInfo {
     integers: Vec<u32>,
     booleans: Vec<u32>,
     n_vars: u32,
+    /// Continuous states (Model Exchange; 0: co-simulation only).
+    n_states: usize,
     /// The words of the variable names (left out of a message's shape).
     name_words: BTreeSet<String>,
 }
@@ -78,6 +80,7 @@ fn info<M: Model>() -> ModelInfo {
         integers: Vec::new(),
         booleans: Vec::new(),
         n_vars: M::variables().len() as u32,
+        n_states: M::CONTINUOUS_STATES.len(),
         name_words: BTreeSet::new(),
     };
     for v in M::variables() {
@@ -110,6 +113,10 @@ type Coverage = BTreeSet<(usize, &'static str, c_int, String)>;
 #[derive(Default)]
 struct Stats {
     calls: u64,
+    /// Calls of the FMI 3.0 API (`fmi3*`).
+    calls3: u64,
+    /// Calls of a Model Exchange function, either API ([`is_model_exchange`]).
+    calls_me: u64,
     inputs: u64,
     slow_calls: u64,
     max_call: Duration,
@@ -264,6 +271,28 @@ fn step_size(u: &mut Unstructured) -> ArbResult<f64> {
     })
 }
 
+/// Whether `name` is a function of Model Exchange (FMI 2.0 chapter 3, FMI 3.0 chapter 3).
+fn is_model_exchange(name: &str) -> bool {
+    const ME: [&str; 14] = [
+        "InstantiateModelExchange",
+        "EnterEventMode",
+        "NewDiscreteStates",
+        "UpdateDiscreteStates",
+        "EnterContinuousTimeMode",
+        "CompletedIntegratorStep",
+        "SetTime",
+        "SetContinuousStates",
+        "GetDerivatives",
+        "GetContinuousStateDerivatives",
+        "GetEventIndicators",
+        "GetContinuousStates",
+        "GetNominalsOfContinuousStates",
+        "GetNumberOfContinuousStates",
+    ];
+    let base = name.get(4..).unwrap_or("");
+    ME.contains(&base)
+}
+
 impl Harness<'_> {
     /// Time one FMI call under the watchdog and record it.
     fn call<T>(&mut self, name: &'static str, f: impl FnOnce() -> T) -> T {
@@ -282,6 +311,8 @@ impl Harness<'_> {
         let took = start.elapsed();
         self.watch.started_ns.store(0, Ordering::SeqCst);
         self.stats.calls += 1;
+        self.stats.calls3 += u64::from(name.starts_with("fmi3"));
+        self.stats.calls_me += u64::from(is_model_exchange(name));
         if cpu > self.stats.max_cpu {
             self.stats.max_cpu = cpu;
             self.stats.max_cpu_name = name;
@@ -1192,36 +1223,51 @@ impl Harness<'_> {
         let event_mode = u8::from(u.ratio(1, 10)?);
         let logger: fmi3LogMessageCallback = if u.ratio(1, 4)? { None } else { Some(log3) };
         let logging = u8::from(u.arbitrary::<bool>()?);
+        let model_exchange = u.ratio(1, 3)?;
         self.current_model = model;
         self.current_slot = None;
-        // SAFETY: every pointer passed is NULL or valid (the token and name NUL-terminated);
-        // no intermediate-update callback; the logger ignores its environment.
-        let c = self.call("fmi3InstantiateCoSimulation", || unsafe {
-            fmi3InstantiateCoSimulation(
-                c"fuzz3".as_ptr(),
-                token,
-                std::ptr::null(),
-                0,
-                logging,
-                event_mode,
-                0,
-                std::ptr::null(),
-                0,
-                std::ptr::null_mut(),
-                logger,
-                None,
-            )
-        });
-        let good = token == self.models[model].guid.as_ptr() && event_mode == 0;
-        assert_eq!(
-            !c.is_null(),
-            good,
-            "fmi3InstantiateCoSimulation: token {good}"
-        );
+        let (c, f, good) = if model_exchange {
+            // SAFETY: every pointer passed is NULL or valid (the token and name
+            // NUL-terminated); the logger ignores its environment.
+            let c = self.call("fmi3InstantiateModelExchange", || unsafe {
+                fmi3InstantiateModelExchange(
+                    c"fuzz3me".as_ptr(),
+                    token,
+                    std::ptr::null(),
+                    0,
+                    logging,
+                    std::ptr::null_mut(),
+                    logger,
+                )
+            });
+            let good = token == self.models[model].guid.as_ptr() && self.models[model].n_states > 0;
+            (c, "fmi3InstantiateModelExchange", good)
+        } else {
+            // SAFETY: every pointer passed is NULL or valid (the token and name
+            // NUL-terminated); no intermediate-update callback; the logger ignores its
+            // environment.
+            let c = self.call("fmi3InstantiateCoSimulation", || unsafe {
+                fmi3InstantiateCoSimulation(
+                    c"fuzz3".as_ptr(),
+                    token,
+                    std::ptr::null(),
+                    0,
+                    logging,
+                    event_mode,
+                    0,
+                    std::ptr::null(),
+                    0,
+                    std::ptr::null_mut(),
+                    logger,
+                    None,
+                )
+            });
+            let good = token == self.models[model].guid.as_ptr() && event_mode == 0;
+            (c, "fmi3InstantiateCoSimulation", good)
+        };
+        assert_eq!(!c.is_null(), good, "{f}: token {good}");
         if c.is_null() {
-            self.stats
-                .coverage
-                .insert((model, "fmi3InstantiateCoSimulation", -1, String::new()));
+            self.stats.coverage.insert((model, f, -1, String::new()));
             return Ok(());
         }
         let mut t = 0.0;
@@ -1416,10 +1462,231 @@ impl Harness<'_> {
         Ok(())
     }
 
+    /// One Model Exchange call, FMI 2.0's or 3.0's, with drawn arguments on any instance (most
+    /// refused on a co-simulation one), or a few explicit Euler steps of the states. Oracles:
+    /// states, derivatives and nominals handed out with OK are finite (nominals positive), the
+    /// number of states is the model's.
+    fn model_exchange(&mut self, u: &mut Unstructured) -> ArbResult<()> {
+        let Some(i) = self.slot(u)? else {
+            return Ok(());
+        };
+        let (c, m) = (self.slots[i].c, self.slots[i].model);
+        let n_states = self.models[m].n_states;
+        let n = match u.int_in_range(0u8..=9)? {
+            0 => 0,
+            1 => n_states + 1,
+            2 => u.int_in_range(0usize..=40)?,
+            _ => n_states,
+        };
+        let null = u.ratio(1, 20)?;
+        let fmi3 = u.arbitrary::<bool>()?;
+        let mut buf = vec![f64::MIN; n.max(1)];
+        let out = mut_ptr_or_null(&mut buf, null);
+        let read = |s_ok: bool, what: &str, buf: &[f64], positive: bool| {
+            if s_ok {
+                for (k, v) in buf[..n].iter().enumerate() {
+                    assert!(v.is_finite(), "{what} returned OK with [{k}] = {v}");
+                    assert!(!positive || *v > 0.0, "{what} returned OK with [{k}] = {v}");
+                }
+            }
+        };
+        match u.int_in_range(0u8..=10)? {
+            0 => {
+                let t = if u.ratio(1, 2)? {
+                    special_f64(u)?
+                } else {
+                    self.slots[i].t
+                };
+                if fmi3 {
+                    // SAFETY: `c` is live.
+                    self.status3("fmi3SetTime", || unsafe { fmi3SetTime(c, t) });
+                } else {
+                    // SAFETY: `c` is live.
+                    self.status("fmi2SetTime", || unsafe { fmi2SetTime(c, t) });
+                }
+            }
+            1 => {
+                let x: Vec<f64> = draws(u, n.max(1), special_f64)?;
+                let p = ptr_or_null(&x, null);
+                if fmi3 {
+                    // SAFETY: `x` holds `n` values (or is NULL); `c` is live.
+                    self.status3("fmi3SetContinuousStates", || unsafe {
+                        fmi3SetContinuousStates(c, p, n)
+                    });
+                } else {
+                    // SAFETY: as above.
+                    self.status("fmi2SetContinuousStates", || unsafe {
+                        fmi2SetContinuousStates(c, p, n)
+                    });
+                }
+            }
+            2 => {
+                let ok = if fmi3 {
+                    // SAFETY: `buf` holds `n` values (or is NULL); `c` is live.
+                    self.status3("fmi3GetContinuousStateDerivatives", || unsafe {
+                        fmi3GetContinuousStateDerivatives(c, out, n)
+                    }) == fmi3Status::fmi3OK
+                } else {
+                    // SAFETY: as above.
+                    self.status("fmi2GetDerivatives", || unsafe {
+                        fmi2GetDerivatives(c, out, n)
+                    }) == fmi2Status::fmi2OK
+                };
+                read(ok, "the derivatives", &buf, false);
+            }
+            3 => {
+                let ok = if fmi3 {
+                    // SAFETY: `buf` holds `n` values (or is NULL); `c` is live.
+                    self.status3("fmi3GetContinuousStates", || unsafe {
+                        fmi3GetContinuousStates(c, out, n)
+                    }) == fmi3Status::fmi3OK
+                } else {
+                    // SAFETY: as above.
+                    self.status("fmi2GetContinuousStates", || unsafe {
+                        fmi2GetContinuousStates(c, out, n)
+                    }) == fmi2Status::fmi2OK
+                };
+                read(ok, "the states", &buf, false);
+            }
+            4 => {
+                let ok = if fmi3 {
+                    // SAFETY: `buf` holds `n` values (or is NULL); `c` is live.
+                    self.status3("fmi3GetNominalsOfContinuousStates", || unsafe {
+                        fmi3GetNominalsOfContinuousStates(c, out, n)
+                    }) == fmi3Status::fmi3OK
+                } else {
+                    // SAFETY: as above.
+                    self.status("fmi2GetNominalsOfContinuousStates", || unsafe {
+                        fmi2GetNominalsOfContinuousStates(c, out, n)
+                    }) == fmi2Status::fmi2OK
+                };
+                read(ok, "the nominals", &buf, true);
+            }
+            5 => {
+                if fmi3 {
+                    // SAFETY: `buf` holds `n` values (or is NULL); `c` is live.
+                    self.status3("fmi3GetEventIndicators", || unsafe {
+                        fmi3GetEventIndicators(c, out, n)
+                    });
+                } else {
+                    // SAFETY: as above.
+                    self.status("fmi2GetEventIndicators", || unsafe {
+                        fmi2GetEventIndicators(c, out, n)
+                    });
+                }
+            }
+            6 => {
+                let (name, s) = match (fmi3, u.int_in_range(0u8..=2)?) {
+                    // SAFETY (all): `c` is live.
+                    (false, 0) => ("fmi2EnterEventMode", unsafe { fmi2EnterEventMode(c) }),
+                    (false, 1) => ("fmi2EnterContinuousTimeMode", unsafe {
+                        fmi2EnterContinuousTimeMode(c)
+                    }),
+                    (false, _) => {
+                        let mut info = fmi2EventInfo::default();
+                        let p: *mut fmi2EventInfo = if null {
+                            std::ptr::null_mut()
+                        } else {
+                            &mut info
+                        };
+                        ("fmi2NewDiscreteStates", unsafe {
+                            fmi2NewDiscreteStates(c, p)
+                        })
+                    }
+                    (true, k) => {
+                        let s = match k {
+                            0 => unsafe { fmi3EnterEventMode(c) },
+                            1 => unsafe { fmi3EnterContinuousTimeMode(c) },
+                            _ => {
+                                let mut f = [false; 5];
+                                let mut t = 0.0;
+                                let [a, b, d, e, g] = &mut f;
+                                let a: *mut bool = if null { std::ptr::null_mut() } else { a };
+                                unsafe { fmi3UpdateDiscreteStates(c, a, b, d, e, g, &mut t) }
+                            }
+                        };
+                        self.status3(
+                            [
+                                "fmi3EnterEventMode",
+                                "fmi3EnterContinuousTimeMode",
+                                "fmi3UpdateDiscreteStates",
+                            ][usize::from(k)],
+                            || s,
+                        );
+                        return Ok(());
+                    }
+                };
+                self.status(name, || s);
+            }
+            7 => {
+                let (mut a, mut b) = (fmi2True, fmi2True);
+                let pa: *mut fmi2Boolean = if null { std::ptr::null_mut() } else { &mut a };
+                if fmi3 {
+                    let (mut a3, mut b3) = (true, true);
+                    let pa3: *mut bool = if null { std::ptr::null_mut() } else { &mut a3 };
+                    // SAFETY: the out-pointers are valid or NULL; `c` is live.
+                    self.status3("fmi3CompletedIntegratorStep", || unsafe {
+                        fmi3CompletedIntegratorStep(c, 1, pa3, &mut b3)
+                    });
+                } else {
+                    // SAFETY: as above.
+                    self.status("fmi2CompletedIntegratorStep", || unsafe {
+                        fmi2CompletedIntegratorStep(c, fmi2True, pa, &mut b)
+                    });
+                }
+            }
+            8 => {
+                let (mut k, mut ni) = (usize::MAX, usize::MAX);
+                // SAFETY: `c` is live; the out-pointers are valid.
+                let s = self.status3("fmi3GetNumberOfContinuousStates", || unsafe {
+                    fmi3GetNumberOfContinuousStates(c, &mut k)
+                });
+                if s == fmi3Status::fmi3OK {
+                    assert_eq!(k, n_states, "fmi3GetNumberOfContinuousStates");
+                }
+                // SAFETY: as above.
+                let s = self.status3("fmi3GetNumberOfEventIndicators", || unsafe {
+                    fmi3GetNumberOfEventIndicators(c, &mut ni)
+                });
+                if s == fmi3Status::fmi3OK {
+                    assert_eq!(ni, 0, "fmi3GetNumberOfEventIndicators");
+                }
+            }
+            _ => {
+                // A few explicit Euler steps of the states, as an integrator would take them.
+                let h = step_size(u)?;
+                let mut x = vec![0.0; n_states];
+                let mut dx = vec![0.0; n_states];
+                for _ in 0..u.int_in_range(1u8..=8)? {
+                    // SAFETY: `x` and `dx` hold `n_states` values; `c` is live.
+                    let got = self.status("fmi2GetContinuousStates", || unsafe {
+                        fmi2GetContinuousStates(c, x.as_mut_ptr(), n_states)
+                    }) == fmi2Status::fmi2OK
+                        && self.status("fmi2GetDerivatives", || unsafe {
+                            fmi2GetDerivatives(c, dx.as_mut_ptr(), n_states)
+                        }) == fmi2Status::fmi2OK;
+                    if !got {
+                        break;
+                    }
+                    assert!(x.iter().chain(&dx).all(|v| v.is_finite()), "{x:?} {dx:?}");
+                    for (xi, di) in x.iter_mut().zip(&dx) {
+                        *xi += h * di;
+                    }
+                    // SAFETY: as above.
+                    self.status("fmi2SetContinuousStates", || unsafe {
+                        fmi2SetContinuousStates(c, x.as_ptr(), n_states)
+                    });
+                }
+            }
+        }
+        Ok(())
+    }
+
     fn op(&mut self, u: &mut Unstructured) -> ArbResult<()> {
-        match u.int_in_range(0u8..=23)? {
+        match u.int_in_range(0u8..=25)? {
             21 => self.lifecycle3(u),
             22 | 23 => self.call3(u),
+            24 | 25 => self.model_exchange(u),
             0 => self.instantiate(u),
             1 | 2 => self.lifecycle(u),
             3 | 4 => self.get_real(u),
@@ -1738,12 +2005,14 @@ fn main() {
     }
     let _ = std::fs::remove_file(current);
     println!(
-        "fuzz-fmi: {} inputs ({} seeds, {added} new), {} FMI calls in {:.1} s, coverage {} \
-         (model, function, status, reason) combinations, longest call {:.3} ms wall ({}), \
-         {:.3} ms CPU ({}), {} calls over 1 s",
+        "fuzz-fmi: {} inputs ({} seeds, {added} new), {} FMI calls ({} FMI 3.0, {} Model \
+         Exchange) in {:.1} s, coverage {} (model, function, status, reason) combinations, \
+         longest call {:.3} ms wall ({}), {:.3} ms CPU ({}), {} calls over 1 s",
         stats.inputs,
         seeds,
         stats.calls,
+        stats.calls3,
+        stats.calls_me,
         start.elapsed().as_secs_f64(),
         stats.coverage.len(),
         stats.max_call.as_secs_f64() * 1e3,
