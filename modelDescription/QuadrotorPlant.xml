@@ -138,16 +138,16 @@
       <Real unit="rad/s"/>
     </ScalarVariable>
     <ScalarVariable name="rotor_1" valueReference="26" description="rotor 1 actual speed (input_mode 2 with motor lag; starts at the hover speed)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" nominal="783.0229881682914"/>
     </ScalarVariable>
     <ScalarVariable name="rotor_2" valueReference="27" description="rotor 2 actual speed" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" nominal="783.0229881682914"/>
     </ScalarVariable>
     <ScalarVariable name="rotor_3" valueReference="28" description="rotor 3 actual speed" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" nominal="783.0229881682914"/>
     </ScalarVariable>
     <ScalarVariable name="rotor_4" valueReference="29" description="rotor 4 actual speed" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" nominal="783.0229881682914"/>
     </ScalarVariable>
     <ScalarVariable name="m" valueReference="30" description="mass" causality="parameter" variability="tunable" initial="exact">
       <Real unit="kg" start="2"/>

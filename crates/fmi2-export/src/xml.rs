@@ -509,6 +509,17 @@ pub(crate) fn structure<M: Model>() -> Structure {
     }
 }
 
+/// The `nominal` attribute of `v` if it is a continuous state whose nominal value
+/// ([`Model::nominals`] on `M::default()`) is not 1, FMI's default.
+pub(crate) fn nominal_attr<M: Model>(v: &Variable<M>, default: &M) -> Option<String> {
+    let k = M::CONTINUOUS_STATES
+        .iter()
+        .position(|s| s.state == v.name)?;
+    let mut nominals = vec![1.0; M::CONTINUOUS_STATES.len()];
+    default.nominals(&mut nominals);
+    (nominals[k] != 1.0).then(|| format!("{}", nominals[k]))
+}
+
 /// The 0-based index in `vars` of the state whose derivative is `v`, if it is one.
 pub(crate) fn state_of<M>(
     vars: &[Variable<M>],
@@ -573,6 +584,10 @@ pub fn model_description<M: Model>() -> Result<String, XmlError> {
         let state = state_of(vars, v, M::CONTINUOUS_STATES).map(|i| (i + 1).to_string());
         if let Some(state) = &state {
             attrs.push(("derivative", state));
+        }
+        let nominal = nominal_attr(v, &default);
+        if let Some(nominal) = &nominal {
+            attrs.push(("nominal", nominal));
         }
         x.empty(type_name(&v.access), &attrs)?;
         x.end("ScalarVariable")?;
