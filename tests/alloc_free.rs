@@ -300,3 +300,167 @@ fn fmi3_controller_steps_allocate_nothing() {
     // SAFETY: `c` is live and not used afterwards.
     unsafe { fmi3FreeInstance(c) };
 }
+
+/// The Model Exchange path of an integrator step, FMI 2.0 and 3.0: `fmi2SetTime`, inputs,
+/// `fmi2SetContinuousStates`, `fmi2GetDerivatives`, `fmi2GetContinuousStates`,
+/// `fmi2CompletedIntegratorStep` and the outputs (and their `fmi3` namesakes), in both input
+/// modes, allocate nothing.
+#[test]
+fn model_exchange_steps_allocate_nothing() {
+    use quadrotor_fmu::c_api::*;
+    use quadrotor_fmu::c_api3::*;
+    use quadrotor_fmu::fmi::testing::TestLogger;
+    use quadrotor_fmu::fmi::types::*;
+    use quadrotor_fmu::fmi::types3::fmi3Status;
+    const N: usize = 16;
+    let vin = vrs::<Plant, 14>(&PLANT_INPUTS);
+    let outputs = real_outputs::<Plant>();
+    let token = std::ffi::CString::new(Plant::GUID).unwrap();
+    for (mode, motor_tau) in [(1, 0.0), (2, 0.02)] {
+        let log = TestLogger::new();
+        let callbacks = log.callbacks();
+        // SAFETY: valid strings and callbacks that outlive the instance.
+        let c2 = unsafe {
+            fmi2Instantiate(
+                c"me".as_ptr(),
+                fmi2ModelExchange,
+                token.as_ptr(),
+                std::ptr::null(),
+                &callbacks,
+                fmi2False,
+                fmi2True,
+            )
+        };
+        // SAFETY: as above; no logger.
+        let c3 = unsafe {
+            fmi3InstantiateModelExchange(
+                c"me3".as_ptr(),
+                token.as_ptr(),
+                std::ptr::null(),
+                0,
+                1,
+                std::ptr::null_mut(),
+                None,
+            )
+        };
+        assert!(!c2.is_null() && !c3.is_null());
+        let (imode, tau) = (vr::<Plant>("input_mode"), vr::<Plant>("motor_tau"));
+        let mut flags = [false; 5];
+        let mut next = 0.0;
+        // SAFETY: live instances, valid arrays.
+        unsafe {
+            assert_eq!(
+                fmi2SetupExperiment(c2, fmi2False, 0.0, 0.0, fmi2False, 0.0),
+                fmi2Status::fmi2OK
+            );
+            assert_eq!(fmi2EnterInitializationMode(c2), fmi2Status::fmi2OK);
+            assert_eq!(fmi2SetInteger(c2, &imode, 1, &mode), fmi2Status::fmi2OK);
+            assert_eq!(fmi2SetReal(c2, &tau, 1, &motor_tau), fmi2Status::fmi2OK);
+            assert_eq!(fmi2ExitInitializationMode(c2), fmi2Status::fmi2OK);
+            assert_eq!(fmi2EnterContinuousTimeMode(c2), fmi2Status::fmi2OK);
+            assert_eq!(
+                fmi3EnterInitializationMode(c3, 0, 0.0, 0.0, 0, 0.0),
+                fmi3Status::fmi3OK
+            );
+            assert_eq!(fmi3SetInt32(c3, &imode, 1, &mode, 1), fmi3Status::fmi3OK);
+            assert_eq!(
+                fmi3SetFloat64(c3, &tau, 1, &motor_tau, 1),
+                fmi3Status::fmi3OK
+            );
+            assert_eq!(fmi3ExitInitializationMode(c3), fmi3Status::fmi3OK);
+            let [a, b, d, e, g] = &mut flags;
+            assert_eq!(
+                fmi3UpdateDiscreteStates(c3, a, b, d, e, g, &mut next),
+                fmi3Status::fmi3OK
+            );
+            assert_eq!(fmi3EnterContinuousTimeMode(c3), fmi3Status::fmi3OK);
+        }
+        let hover = (2.0f64 * 9.81 / (4.0 * 8e-6)).sqrt();
+        let mut u = [0.0; 14];
+        let (mut x, mut dx, mut y) = ([0.0; N], [0.0; N], vec![0.0; outputs.len()]);
+        let (mut enter, mut stop) = (fmi2False, fmi2False);
+        let (mut enter3, mut stop3) = (false, false);
+        let n = allocations(|| {
+            for k in 0..STEPS {
+                let t = k as f64 * H;
+                u[0] = 19.62 + 0.1 * t.sin();
+                u[4..8].copy_from_slice(&[hover + 1.0, hover - 1.0, hover + 1.0, hover - 1.0]);
+                // SAFETY: live instances, arrays of the lengths passed.
+                unsafe {
+                    assert_eq!(fmi2SetTime(c2, t), fmi2Status::fmi2OK);
+                    assert_eq!(
+                        fmi2SetReal(c2, vin.as_ptr(), vin.len(), u.as_ptr()),
+                        fmi2Status::fmi2OK
+                    );
+                    assert_eq!(
+                        fmi2GetContinuousStates(c2, x.as_mut_ptr(), N),
+                        fmi2Status::fmi2OK
+                    );
+                    assert_eq!(
+                        fmi2GetDerivatives(c2, dx.as_mut_ptr(), N),
+                        fmi2Status::fmi2OK
+                    );
+                    for i in 0..N {
+                        x[i] += H * dx[i];
+                    }
+                    assert_eq!(
+                        fmi2SetContinuousStates(c2, x.as_ptr(), N),
+                        fmi2Status::fmi2OK
+                    );
+                    assert_eq!(
+                        fmi2CompletedIntegratorStep(c2, fmi2True, &mut enter, &mut stop),
+                        fmi2Status::fmi2OK
+                    );
+                    assert_eq!(
+                        fmi2GetReal(c2, outputs.as_ptr(), outputs.len(), y.as_mut_ptr()),
+                        fmi2Status::fmi2OK
+                    );
+                    assert_eq!(fmi3SetTime(c3, t), fmi3Status::fmi3OK);
+                    assert_eq!(
+                        fmi3SetFloat64(c3, vin.as_ptr(), vin.len(), u.as_ptr(), u.len()),
+                        fmi3Status::fmi3OK
+                    );
+                    assert_eq!(
+                        fmi3GetContinuousStates(c3, x.as_mut_ptr(), N),
+                        fmi3Status::fmi3OK
+                    );
+                    assert_eq!(
+                        fmi3GetContinuousStateDerivatives(c3, dx.as_mut_ptr(), N),
+                        fmi3Status::fmi3OK
+                    );
+                    for i in 0..N {
+                        x[i] += H * dx[i];
+                    }
+                    assert_eq!(
+                        fmi3SetContinuousStates(c3, x.as_ptr(), N),
+                        fmi3Status::fmi3OK
+                    );
+                    assert_eq!(
+                        fmi3CompletedIntegratorStep(c3, 1, &mut enter3, &mut stop3),
+                        fmi3Status::fmi3OK
+                    );
+                    assert_eq!(
+                        fmi3GetFloat64(
+                            c3,
+                            outputs.as_ptr(),
+                            outputs.len(),
+                            y.as_mut_ptr(),
+                            y.len()
+                        ),
+                        fmi3Status::fmi3OK
+                    );
+                }
+            }
+        });
+        assert_eq!(n, 0, "Model Exchange, mode {mode}: {n} allocations");
+        assert!(
+            y.iter().all(|v| v.is_finite()) && x[2] != 0.0,
+            "the plant moved: {x:?}"
+        );
+        // SAFETY: live instances, freed once.
+        unsafe {
+            fmi2FreeInstance(c2);
+            fmi3FreeInstance(c3);
+        }
+    }
+}
