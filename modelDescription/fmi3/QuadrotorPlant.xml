@@ -103,10 +103,10 @@
     <Float64 name="phi_dot" valueReference="23" description="Euler-angle rate dphi/dt (not the body rate p)" causality="output" variability="continuous" initial="calculated" declaredType="rad/s"/>
     <Float64 name="theta_dot" valueReference="24" description="Euler-angle rate dtheta/dt (not the body rate q)" causality="output" variability="continuous" initial="calculated" declaredType="rad/s"/>
     <Float64 name="psi_dot" valueReference="25" description="Euler-angle rate dpsi/dt (not the body rate r)" causality="output" variability="continuous" initial="calculated" declaredType="rad/s"/>
-    <Float64 name="rotor_1" valueReference="26" description="rotor 1 actual speed (input_mode 2 with motor lag; starts at the hover speed)" causality="output" variability="continuous" initial="calculated" declaredType="rad/s" nominal="783.0229881682914"/>
-    <Float64 name="rotor_2" valueReference="27" description="rotor 2 actual speed" causality="output" variability="continuous" initial="calculated" declaredType="rad/s" nominal="783.0229881682914"/>
-    <Float64 name="rotor_3" valueReference="28" description="rotor 3 actual speed" causality="output" variability="continuous" initial="calculated" declaredType="rad/s" nominal="783.0229881682914"/>
-    <Float64 name="rotor_4" valueReference="29" description="rotor 4 actual speed" causality="output" variability="continuous" initial="calculated" declaredType="rad/s" nominal="783.0229881682914"/>
+    <Float64 name="rotor_1" valueReference="26" description="rotor 1 actual speed (input_mode 2 with motor lag; starts at the hover speed)" causality="output" variability="continuous" initial="calculated" declaredType="rad/s"/>
+    <Float64 name="rotor_2" valueReference="27" description="rotor 2 actual speed" causality="output" variability="continuous" initial="calculated" declaredType="rad/s"/>
+    <Float64 name="rotor_3" valueReference="28" description="rotor 3 actual speed" causality="output" variability="continuous" initial="calculated" declaredType="rad/s"/>
+    <Float64 name="rotor_4" valueReference="29" description="rotor 4 actual speed" causality="output" variability="continuous" initial="calculated" declaredType="rad/s"/>
     <Float64 name="m" valueReference="30" description="mass" causality="parameter" variability="tunable" initial="exact" declaredType="kg" start="2"/>
     <Float64 name="g" valueReference="31" description="gravitational acceleration" causality="parameter" variability="tunable" initial="exact" declaredType="m/s2" start="9.81"/>
     <Float64 name="Ix" valueReference="32" description="moment of inertia about x" causality="parameter" variability="tunable" initial="exact" declaredType="kg.m2" start="1.25"/>

@@ -30,6 +30,10 @@ FMI2_FUNCTIONS = [
     "fmi2DeSerializeFMUstate", "fmi2GetDirectionalDerivative", "fmi2SetRealInputDerivatives",
     "fmi2GetRealOutputDerivatives", "fmi2DoStep", "fmi2CancelStep", "fmi2GetStatus",
     "fmi2GetRealStatus", "fmi2GetIntegerStatus", "fmi2GetBooleanStatus", "fmi2GetStringStatus",
+    # Model Exchange (every model's library exports them; only the plant declares ME).
+    "fmi2EnterEventMode", "fmi2NewDiscreteStates", "fmi2EnterContinuousTimeMode",
+    "fmi2CompletedIntegratorStep", "fmi2SetTime", "fmi2SetContinuousStates", "fmi2GetDerivatives",
+    "fmi2GetEventIndicators", "fmi2GetContinuousStates", "fmi2GetNominalsOfContinuousStates",
 ]
 
 
@@ -136,10 +140,19 @@ def test_dll_exports_every_fmi2_function(fmu):
     exported = {e.name.decode() for e in pe.DIRECTORY_ENTRY_EXPORT.symbols if e.name}
     missing = [f for f in FMI2_FUNCTIONS if f not in exported]
     assert not missing, missing
+    # Exactly the 44 functions of the FMI 2.0 C API (CS and ME), as fmpy binds them.
+    assert {e for e in exported if e.startswith("fmi2")} == fmi2_functions()
     # The same library is the FMI 3.0 FMUs' x86_64-windows binary: every fmi3* function too.
     assert {e for e in exported if e.startswith("fmi3")} == fmi3_functions()
     extra = sorted(e for e in exported if not e.startswith(("fmi2", "fmi3")))
     assert not extra, f"unexpected exports: {extra}"
+
+
+def fmi2_functions() -> set[str]:
+    """Every fmi2* function of the FMI 2.0 C API, co-simulation and Model Exchange, as fmpy (an
+    independent source) binds them."""
+    import fmpy.fmi2 as f
+    return {a for c in (f._FMU2, f.FMU2Model, f.FMU2Slave) for a in dir(c) if a.startswith("fmi2")}
 
 
 def fmi3_functions() -> set[str]:

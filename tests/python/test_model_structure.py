@@ -57,6 +57,9 @@ def _graph(phase: str, drop_initial_dependencies: bool = False):
         for unknown, deps in _structure(model, drop_initial_dependencies)[phase].items():
             if deps is None:  # absent attribute: all knowns of the phase
                 deps = knowns if phase == "init" else inputs
+            # A continuous state is a known too (the plant's outputs are its states, each
+            # depending on itself): held between steps, it is no path through the loop.
+            deps = [d for d in deps if d != unknown]
             graph.setdefault((model, unknown), set()).update((model, d) for d in deps)
     for src, out, dst, inp in links(variables):
         graph.setdefault((dst, inp), set()).add((src, out))
@@ -92,18 +95,31 @@ def test_without_initial_dependencies_the_loop_is_algebraic(other):
     assert {m for m, _ in e.value.args[1]} == pair
 
 
-def test_initial_unknowns_are_the_outputs_and_calculated_parameters():
-    """FMI 2.0 section 2.2.8: every output (initial = calculated) and calculated parameter,
-    in index order, each with an explicit dependencies attribute; no Derivatives."""
+def test_initial_unknowns_are_the_outputs_calculated_parameters_and_derivatives():
+    """FMI 2.0 section 2.2.8: every output (initial = calculated), calculated parameter and
+    state derivative, in index order, each with an explicit dependencies attribute; Derivatives
+    (the plant's Model Exchange) list exactly the variables with a ``derivative`` attribute, and
+    every state an output."""
     for model in ORDER:
         root = ET.parse(XML / f"{model}.xml").getroot()
         svs = list(root.iter("ScalarVariable"))
+        derivatives = [i + 1 for i, sv in enumerate(svs)
+                       if sv.find("Real") is not None and sv.find("Real").get("derivative")]
         want = [i + 1 for i, sv in enumerate(svs)
-                if sv.get("causality") in ("output", "calculatedParameter")]
-        unknowns = root.find("ModelStructure").find("InitialUnknowns")
+                if sv.get("causality") in ("output", "calculatedParameter")
+                or i + 1 in derivatives]
+        structure = root.find("ModelStructure")
+        unknowns = structure.find("InitialUnknowns")
         assert [int(u.get("index")) for u in unknowns] == want, model
         assert all(u.get("dependencies") is not None for u in unknowns), model
-        assert root.find("ModelStructure").find("Derivatives") is None, model
+        listed = structure.find("Derivatives")
+        if model == "QuadrotorPlant":
+            assert [int(u.get("index")) for u in listed] == derivatives and len(derivatives) == 16
+            states = [int(svs[i - 1].find("Real").get("derivative")) for i in derivatives]
+            assert all(svs[k - 1].get("causality") == "output" for k in states)
+            assert (root.find("ModelExchange") is not None) and len(set(states)) == 16
+        else:
+            assert listed is None and not derivatives and root.find("ModelExchange") is None, model
 
 
 def _instance(fmu_dir: Path, model: str) -> tuple[FMU2Slave, dict[str, int]]:

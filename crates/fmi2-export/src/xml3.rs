@@ -33,9 +33,9 @@ mod generate {
     use super::{time_value_reference, TIME_NAME};
     use crate::model::{Access, Model, Variable};
     use crate::xml::{
-        check_table, default_experiment, log_categories, nominal_attr, number_list,
-        root_attributes, start_value, state_of, structure, table_units, type_attributes,
-        unit_definitions, variable_attributes, Structure, Xml, XmlError,
+        check_table, default_experiment, log_categories, number_list, root_attributes, start_value,
+        state_of, structure, table_units, type_attributes, unit_definitions, variable_attributes,
+        Structure, Xml, XmlError,
     };
 
     /// The unit of [`TIME_NAME`], declared in `<UnitDefinitions>` whether or not the table uses it.
@@ -140,10 +140,7 @@ mod generate {
             if let Some(state) = &state {
                 attrs.push(("derivative", state));
             }
-            let nominal = nominal_attr(v, &default);
-            if let Some(nominal) = &nominal {
-                attrs.push(("nominal", nominal));
-            }
+
             x.empty(type_element(&v.access), &attrs)?;
         }
         x.end("ModelVariables")?;
