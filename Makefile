@@ -21,7 +21,7 @@ FUZZ_SEED    ?= 1
 
 .PHONY: dist paper test setup system toolchain venv fmu embedded lint rust-test python-test xml clean \
         docs mdbook fuzz-build fuzz-smoke fuzz memcheck wine-check wine-test aarch64-check aarch64-test \
-        bench bench-fmu pil pil-setup pil-f32
+        bench bench-fmu pil pil-setup pil-f32 fmucheck
 
 paper: venv
 	./build-fmu --platforms auto
@@ -149,6 +149,13 @@ rust-test:
 
 python-test: venv fmu bench-fmu mdbook
 	$(PY) -m pytest -q tests/python
+
+# The FMU Compliance Checker's CS and ME runs (tests/python/test_compliance_checker.py) with a
+# checker you built: make fmucheck FMUCHK=/path/to/fmuCheck.linux64. It is not on any package
+# registry, so make test skips them.
+fmucheck: venv fmu
+	@test -n "$(FMUCHK)" || { echo "make fmucheck: set FMUCHK to a built fmuCheck.linux64"; exit 2; }
+	FMUCHK="$(FMUCHK)" $(PY) -m pytest -q -rs tests/python/test_compliance_checker.py
 
 # The docs book (README, "Where everything else is"): docs/book/src -> target/book/index.html,
 # with the figures of docs/img copied beside it (docs/book/repo_links.py points the chapters'
