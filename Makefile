@@ -201,12 +201,12 @@ memcheck: fmu
 	  target/fmu_memcheck $(LINUX_SO) 100 200 modelDescription/QuadrotorController.xml \
 	  modelDescription/QuadrotorPlant.xml modelDescription/QuadrotorScenario.xml \
 	  modelDescription/QuadrotorSensor.xml
-	# The FMI 3.0 API's in-process tests (crates/fmi2-export/tests/fmi3_api.rs) and the Model
+	# The FMI 3.0 API's in-process tests (crates/fmi23-export/tests/fmi3_api.rs) and the Model
 	# Exchange ones of both APIs (tests/model_exchange.rs) under memcheck too, valgrind as cargo's
 	# runner (the test harness's own thread leaves one "possibly lost" block).
 	CARGO_TARGET_X86_64_UNKNOWN_LINUX_GNU_RUNNER="valgrind --error-exitcode=99 --leak-check=full \
 	  --errors-for-leak-kinds=definite,indirect" \
-	  cargo test -p fmi2-export --features tools,test-models --test fmi3_api -- --test-threads=1
+	  cargo test -p fmi23-export --features tools,test-models --test fmi3_api -- --test-threads=1
 	CARGO_TARGET_X86_64_UNKNOWN_LINUX_GNU_RUNNER="valgrind --error-exitcode=99 --leak-check=full \
 	  --errors-for-leak-kinds=definite,indirect" \
 	  cargo test --features tools,test-models --test model_exchange -- --test-threads=1

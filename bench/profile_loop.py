@@ -49,7 +49,7 @@ def category(frame: str) -> str:
     if "peercontroller.so" in f or "peerplant.so" in f or "pythonfmu" in f:
         return "PythonFMU wrapper (C++ and Python)"
     if any(k in f for k in ("quadrotorcontroller.so", "quadrotorplant.so", "quadrotor_fmu",
-                            "quadcore", "fmi2_export", "libm::")):
+                            "quadcore", "fmi23_export", "libm::")):
         return "our FMU library (Rust)"
     if "fmpy" in f:
         return "fmpy wrappers (Python)"

@@ -4,15 +4,15 @@
 //! One shared library serves every model in [`MODELS`]; `fmi2Instantiate` dispatches on the GUID,
 //! and `./build-fmu` packages the same binary under each model's identifier.
 
-/// The generic FMI 2.0 export glue (the `fmi2-export` crate), under its historical path.
-pub use fmi2_export as fmi;
+/// The generic FMI 2.0 export glue (the `fmi23-export` crate), under its historical path.
+pub use fmi23_export as fmi;
 pub mod models;
 
 // The exported models: the single list. Add a model type implementing `fmi::model::Model` here,
 // then run `make xml` to (re)generate modelDescription/<id>.xml (and modelDescription/fmi3/<id>.xml,
 // FMI 3.0). This also defines the exported
 // `fmi2*` C symbols (module `c_api`).
-fmi2_export::export_fmus!(
+fmi23_export::export_fmus!(
     models::Controller,
     models::Plant,
     models::Scenario,

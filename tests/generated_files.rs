@@ -1,7 +1,7 @@
 //! The committed generated files (modelDescription/*.xml, modelDescription/fmi3/*.xml,
 //! docs/interface.md) are what the code
 //! generates, and every unit of the shipped models is mapped. The generic XML and packaging
-//! tests, on the test models, are in crates/fmi2-export/tests/xml_and_package.rs.
+//! tests, on the test models, are in crates/fmi23-export/tests/xml_and_package.rs.
 
 use quadrotor_fmu::fmi::test_models::TEST_MODELS;
 use quadrotor_fmu::fmi::units;

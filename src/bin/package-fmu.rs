@@ -7,7 +7,7 @@
 //! binaries (`--win64` as x86_64-windows) and the `--aarch64` library as aarch64-linux, which FMI
 //! 2.0 has no platform for: `--aarch64` needs `--fmi3-out`. With `--revision` (`./build-fmu`
 //! passes the git commit) the packaged modelDescription.xml's `version` and `generationTool` carry
-//! it (`fmi2_export::package::stamp_revision`); the committed `modelDescription/*.xml` keep the
+//! it (`fmi23_export::package::stamp_revision`); the committed `modelDescription/*.xml` keep the
 //! crate version only.
 
 use std::path::{Path, PathBuf};

@@ -14,8 +14,8 @@ use super::model_error;
 use crate::fmi::model::{
     Dependencies, Documentation, Model, ModelError, Names, Variability, Variable,
 };
-use fmi2_export::table::{Table, Variables};
-use fmi2_export::{boolean, integer, real};
+use fmi23_export::table::{Table, Variables};
+use fmi23_export::{boolean, integer, real};
 use quadcore::controller::{ControllerParams, Output, Reference};
 use quadcore::eso::Discretisation;
 use quadcore::{ControllerKind, Measurement};
@@ -391,7 +391,7 @@ fn table() -> Variables<Controller> {
 }
 
 impl Model for Controller {
-    const PROVENANCE: fmi2_export::model::Provenance = fmi2_export::provenance!();
+    const PROVENANCE: fmi23_export::model::Provenance = fmi23_export::provenance!();
     const MODEL_IDENTIFIER: &'static str = "QuadrotorController";
     const GUID: &'static str = "{8c4e1d2a-6b3f-4a5e-9c7d-1f2e3a4b5c6d}";
     const DESCRIPTION: &'static str = "Composite global non-singular fast terminal sliding-mode \

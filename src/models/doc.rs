@@ -1,7 +1,7 @@
 //! The hand-written parts of each shipped FMU's `documentation/index.html`
 //! ([`Model::DOCUMENTATION`](crate::fmi::model::Model::DOCUMENTATION)): what the README says about
 //! using that FMU. The parameter tables and the variable table are generated from the variable
-//! tables (`crates/fmi2-export/src/doc.rs`); the wiring diagram is `docs/img/wiring.svg`, generated from the
+//! tables (`crates/fmi23-export/src/doc.rs`); the wiring diagram is `docs/img/wiring.svg`, generated from the
 //! connection list of the loop by `python -m quadfmu.interop.wiring` and embedded here as it is.
 //!
 //! Each body is an XHTML fragment (the generator refuses one that is not well-formed). A

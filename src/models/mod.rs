@@ -1,6 +1,6 @@
 //! The shipped models: controller, plant, scenario source and pose sensor. Each wraps the
 //! `quadcore` types (which know nothing of FMI) and declares its FMI variables once, in a table
-//! built by [`fmi2_export::table::Table`].
+//! built by [`fmi23_export::table::Table`].
 
 pub mod controller;
 pub mod doc;

@@ -10,8 +10,8 @@ use super::model_error;
 use crate::fmi::model::{
     ContinuousState, Dependencies, Documentation, Model, ModelError, Variability, Variable,
 };
-use fmi2_export::table::{Table, Variables};
-use fmi2_export::{input, integer, real};
+use fmi23_export::table::{Table, Variables};
+use fmi23_export::{input, integer, real};
 use quadcore::plant::PlantInput;
 use quadcore::InputMode;
 
@@ -235,7 +235,7 @@ const STATES: [ContinuousState; 16] = {
 };
 
 impl Model for Plant {
-    const PROVENANCE: fmi2_export::model::Provenance = fmi2_export::provenance!();
+    const PROVENANCE: fmi23_export::model::Provenance = fmi23_export::provenance!();
     const MODEL_IDENTIFIER: &'static str = "QuadrotorPlant";
     const GUID: &'static str = "{3f9a7b1c-2d4e-4f60-8a1b-9c8d7e6f5a4b}";
     const DESCRIPTION: &'static str = "Quadrotor Newton-Euler model (z up) with drag, \

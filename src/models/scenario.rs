@@ -13,8 +13,8 @@ use std::sync::OnceLock;
 use serde::{Deserialize, Serialize};
 
 use crate::fmi::model::{Dependencies, Documentation, Model, ModelError, Variability, Variable};
-use fmi2_export::table::{Table, Variables};
-use fmi2_export::{boolean, input, integer, real};
+use fmi23_export::table::{Table, Variables};
+use fmi23_export::{boolean, input, integer, real};
 use quadcore::controller::Reference;
 use quadcore::scenario::{MetricWindows, OnlineMetrics, Profile, Scenario as Kind};
 
@@ -153,7 +153,7 @@ fn table() -> Variables<Scenario> {
 }
 
 impl Model for Scenario {
-    const PROVENANCE: fmi2_export::model::Provenance = fmi2_export::provenance!();
+    const PROVENANCE: fmi23_export::model::Provenance = fmi23_export::provenance!();
     const MODEL_IDENTIFIER: &'static str = "QuadrotorScenario";
     const GUID: &'static str = "{b5d2e8f1-7c4a-4e39-a6b0-2f1d9c3e8a57}";
     const DESCRIPTION: &'static str = "Quadrotor scenario source (reference and disturbance \

@@ -17,8 +17,8 @@ use serde::{Deserialize, Serialize};
 
 use super::model_error;
 use crate::fmi::model::{Dependencies, Documentation, Model, ModelError, Variability, Variable};
-use fmi2_export::table::{Table, Variables};
-use fmi2_export::{input, integer, real};
+use fmi23_export::table::{Table, Variables};
+use fmi23_export::{input, integer, real};
 
 /// The sensor model.
 #[derive(Clone, Debug, Default, Serialize, Deserialize)]
@@ -122,7 +122,7 @@ fn table() -> Variables<Sensor> {
 }
 
 impl Model for Sensor {
-    const PROVENANCE: fmi2_export::model::Provenance = fmi2_export::provenance!();
+    const PROVENANCE: fmi23_export::model::Provenance = fmi23_export::provenance!();
     const MODEL_IDENTIFIER: &'static str = "QuadrotorSensor";
     const GUID: &'static str = "{6e0c2a94-51d7-4b8e-93f2-7a1d4c5b8e06}";
     const DESCRIPTION: &'static str = "Quadrotor pose sensor: the true pose and rates plus a \

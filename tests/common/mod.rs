@@ -9,7 +9,7 @@ pub use quadrotor_fmu::fmi::test_models::{Echo, Integrator};
 pub use quadrotor_fmu::fmi::testing::{Record, TestLogger};
 pub use quadrotor_fmu::fmi::types::*;
 
-fmi2_export::fmu_test_harness!();
+fmi23_export::fmu_test_harness!();
 
 // The loop's variable names (POSE_AND_RATES, ...), shared with the benchmarks.
 #[path = "../../bench/criterion/support/names.rs"]

@@ -1,4 +1,4 @@
-"""documentation/index.html inside each packaged FMU (crates/fmi2-export/src/doc.rs, src/models/doc.rs).
+"""documentation/index.html inside each packaged FMU (crates/fmi23-export/src/doc.rs, src/models/doc.rs).
 
 * well-formed XHTML (parsed by a strict XML parser), in the XHTML namespace;
 * embeds the wiring diagram generated from the loop's one connection list

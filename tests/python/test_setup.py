@@ -26,7 +26,7 @@ from shell_commands import commands  # noqa: E402
 ROOT = Path(__file__).resolve().parents[2]
 BARE = ROOT / "tests" / "bare-image-commands.txt"
 # Commands cargo starts itself: rustc's linker for x86_64-unknown-linux-gnu, and the cc crate's
-# compiler and archiver (crates/fmi2-export/build.rs); the cross linkers are in .cargo/config.toml.
+# compiler and archiver (crates/fmi23-export/build.rs); the cross linkers are in .cargo/config.toml.
 CARGO_RUNS = {"cc", "ar"}
 
 

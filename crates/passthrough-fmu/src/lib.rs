@@ -1,5 +1,5 @@
 //! `Passthrough`, the benchmarks' floor (BENCHMARKS.md; never shipped): a model of our own
-//! glue, `fmi2-export`, built as its own library, that does no work: 16 Real inputs `u0…u15`,
+//! glue, `fmi23-export`, built as its own library, that does no work: 16 Real inputs `u0…u15`,
 //! 37 Real outputs `y0…y36` with `y_i = u_(i mod 16)` (direct feedthrough), `fmi2DoStep` does
 //! nothing. 16 and 37
 //! are the controller's input count and the number of controller outputs the fmpy loop reads per
@@ -10,8 +10,8 @@ use std::sync::OnceLock;
 
 use serde::{Deserialize, Serialize};
 
-use fmi2_export::model::{Dependencies, Model, ModelError, Provenance, Variable};
-use fmi2_export::table::{Table, Variables};
+use fmi23_export::model::{Dependencies, Model, ModelError, Provenance, Variable};
+use fmi23_export::table::{Table, Variables};
 
 /// Number of inputs.
 pub const INPUTS: usize = 16;
@@ -68,7 +68,7 @@ impl Model for Passthrough {
     const GUID: &'static str = "{0b5e7a1d-3c2f-4e8a-9d61-b7f0c4a2e913}";
     const DESCRIPTION: &'static str =
         "Benchmark floor: outputs copy inputs, the step does nothing (not shipped)";
-    const PROVENANCE: Provenance = fmi2_export::provenance!();
+    const PROVENANCE: Provenance = fmi23_export::provenance!();
 
     fn variables() -> &'static [Variable<Self>] {
         static TABLE: OnceLock<Variables<Passthrough>> = OnceLock::new();
@@ -90,4 +90,4 @@ impl Model for Passthrough {
 }
 
 // The one model of this library, and the exported fmi2* symbols.
-fmi2_export::export_fmus!(Passthrough);
+fmi23_export::export_fmus!(Passthrough);

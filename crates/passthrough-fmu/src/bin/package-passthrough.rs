@@ -15,7 +15,7 @@ fn main() -> ExitCode {
         return ExitCode::FAILURE;
     };
     let (out, so) = (PathBuf::from(out), PathBuf::from(so));
-    match fmi2_export::package::write_linux64_fmu(&passthrough_fmu::MODELS[0], &so, &out) {
+    match fmi23_export::package::write_linux64_fmu(&passthrough_fmu::MODELS[0], &so, &out) {
         Ok(path) => {
             println!("{}", path.display());
             ExitCode::SUCCESS

@@ -8,9 +8,9 @@ use std::ffi::{c_char, c_void, CStr, CString};
 use std::sync::Mutex;
 
 use self::c_api3::*;
-use fmi2_export::test_models::Echo;
-use fmi2_export::types3::*;
-use fmi2_export::xml3::time_value_reference;
+use fmi23_export::test_models::Echo;
+use fmi23_export::types3::*;
+use fmi23_export::xml3::time_value_reference;
 
 const OK3: fmi3Status = fmi3Status::fmi3OK;
 const ERR3: fmi3Status = fmi3Status::fmi3Error;
@@ -408,10 +408,10 @@ fn functions_of_modes_a_co_simulation_instance_never_enters_are_illegal() {
     );
     // Event Mode and time are Model Exchange's only (a co-simulation instance never enters
     // its states); clocks and Configuration Mode nobody's.
-    for state in fmi2_export::state::State::ALL {
+    for state in fmi23_export::state::State::ALL {
         for f in [
-            &fmi2_export::state::fmi3::ENTER_EVENT_MODE,
-            &fmi2_export::state::fmi3::SET_TIME,
+            &fmi23_export::state::fmi3::ENTER_EVENT_MODE,
+            &fmi23_export::state::fmi3::SET_TIME,
         ] {
             assert_eq!(
                 f.allowed_in(state),
@@ -421,8 +421,8 @@ fn functions_of_modes_a_co_simulation_instance_never_enters_are_illegal() {
             );
         }
         for f in [
-            &fmi2_export::state::fmi3::GET_CLOCK,
-            &fmi2_export::state::fmi3::ENTER_CONFIGURATION_MODE,
+            &fmi23_export::state::fmi3::GET_CLOCK,
+            &fmi23_export::state::fmi3::ENTER_CONFIGURATION_MODE,
         ] {
             assert!(!f.allowed_in(state), "{} in {state:?}", f.name);
         }

@@ -1,10 +1,10 @@
 //! modelDescription.xml / documentation generation and deterministic FMU packaging, on the
 //! test models.
 
-use fmi2_export::package::{entry_names, fmu_archive};
-use fmi2_export::test_models::{Echo, Integrator, TEST_MODELS};
-use fmi2_export::testing::{xml_elements, xml_find as find, Element};
-use fmi2_export::{doc, units, xml, ModelEntry};
+use fmi23_export::package::{entry_names, fmu_archive};
+use fmi23_export::test_models::{Echo, Integrator, TEST_MODELS};
+use fmi23_export::testing::{xml_elements, xml_find as find, Element};
+use fmi23_export::{doc, units, xml, ModelEntry};
 
 /// Every unit used by the test models has a base-unit mapping; an unknown unit is an error.
 #[test]
@@ -118,8 +118,8 @@ fn integrator_model_description() {
 /// generated.
 #[test]
 fn wrong_dependencies_are_refused() {
-    use fmi2_export::model::Variable;
-    use fmi2_export::model::{Access, Causality as C, Dependencies, Names, Variability as V};
+    use fmi23_export::model::Variable;
+    use fmi23_export::model::{Access, Causality as C, Dependencies, Names, Variability as V};
     struct M(f64);
     let var = |vr, name, causality, variability, step: Names, init: Names| Variable::<M> {
         vr,
@@ -184,7 +184,7 @@ fn wrong_dependencies_are_refused() {
     // A state derivative (Model Exchange): inputs and states at communication points, knowns in
     // Initialization Mode; neither a parameter nor an output that is not a state.
     let derivative = |step, init| {
-        use fmi2_export::model::ContinuousState;
+        use fmi23_export::model::ContinuousState;
         let vars = [
             var(0, "u", C::Input, V::Continuous, &[], &[]),
             var(1, "p", C::Parameter, V::Fixed, &[], &[]),
@@ -321,8 +321,8 @@ fn packaging_linux64_only() {
 /// library is an error that names it.
 #[test]
 fn write_linux64_fmu_writes_the_archive_and_names_a_missing_library() {
-    use fmi2_export::package::write_linux64_fmu;
-    let dir = std::env::temp_dir().join(format!("fmi2-export-write-{}", std::process::id()));
+    use fmi23_export::package::write_linux64_fmu;
+    let dir = std::env::temp_dir().join(format!("fmi23-export-write-{}", std::process::id()));
     let so = dir.join("lib.so");
     std::fs::create_dir_all(&dir).unwrap();
     std::fs::write(&so, b"not really a library").unwrap();
@@ -356,7 +356,7 @@ fn archive_files(bytes: &[u8]) -> Vec<(String, Vec<u8>)> {
 /// tuple in a fixed order whatever the order given, executable; each platform at most once.
 #[test]
 fn fmi3_packaging_is_deterministic_and_complete() {
-    use fmi2_export::package::{entry_names3, fmu3_archive, Platform3 as P};
+    use fmi23_export::package::{entry_names3, fmu3_archive, Platform3 as P};
     let (so, dll, arm) = (
         &b"\x7fELF x86-64"[..],
         &b"MZ dll"[..],
@@ -413,7 +413,7 @@ fn fmi3_packaging_is_deterministic_and_complete() {
 /// `generationTool` of the root only, the rest as generated.
 #[test]
 fn fmi3_archive_stamps_the_revision() {
-    use fmi2_export::package::{fmu3_archive, stamp_revision, Platform3};
+    use fmi23_export::package::{fmu3_archive, stamp_revision, Platform3};
     let generated = (entry().model_description3)().unwrap();
     let stamped = stamp_revision(&generated, "0123abcd4567-dirty").unwrap();
     let expected = generated
@@ -423,8 +423,8 @@ fn fmi3_archive_stamps_the_revision() {
             1,
         )
         .replacen(
-            "generationTool=\"fmi2-export 0.1.0\"",
-            "generationTool=\"fmi2-export 0.1.0 (git 0123abcd4567-dirty)\"",
+            "generationTool=\"fmi23-export 0.1.0\"",
+            "generationTool=\"fmi23-export 0.1.0 (git 0123abcd4567-dirty)\"",
             1,
         );
     assert_ne!(stamped, generated);

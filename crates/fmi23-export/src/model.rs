@@ -166,7 +166,7 @@ pub struct Provenance {
 }
 
 /// The [`Provenance`] of the crate that invokes it, from its `CARGO_PKG_*` variables:
-/// `const PROVENANCE: Provenance = fmi2_export::provenance!();` makes `generationTool`
+/// `const PROVENANCE: Provenance = fmi23_export::provenance!();` makes `generationTool`
 /// `"<package name> <version>"`.
 #[macro_export]
 macro_rules! provenance {
@@ -192,7 +192,7 @@ pub trait Model: Default + Clone + Serialize + DeserializeOwned + 'static {
     /// The hand-written parts of `documentation/index.html`.
     const DOCUMENTATION: Documentation = Documentation::NONE;
     /// Author, version, copyright, license and generation tool for the XML; usually
-    /// `fmi2_export::provenance!()`.
+    /// `fmi23_export::provenance!()`.
     const PROVENANCE: Provenance;
 
     /// The variable table; `variables()[i].vr == i`.

@@ -224,7 +224,7 @@ fn a_state_with_invalid_parameters_is_refused() {
 /// another table (same model, same GUID) is refused even with a valid checksum.
 #[test]
 fn a_state_from_another_variable_table_is_refused() {
-    use fmi2_export::model::schema_hash;
+    use fmi23_export::model::schema_hash;
     let f = Fmu::initialized::<Integrator>();
     let s = get_state(&f);
     let mut buf = serialize(&f, s);

@@ -4,12 +4,12 @@
 
 // The C API over no model of its own: with feature `test-models` (on for tests) fmi2Instantiate
 // creates the test models.
-fmi2_export::export_fmus!();
+fmi23_export::export_fmus!();
 pub use self::c_api::*;
-pub use fmi2_export::model::Model;
+pub use fmi23_export::model::Model;
 #[allow(unused_imports)]
-pub use fmi2_export::test_models::{Echo, Integrator};
-pub use fmi2_export::testing::{Record, TestLogger};
-pub use fmi2_export::types::*;
+pub use fmi23_export::test_models::{Echo, Integrator};
+pub use fmi23_export::testing::{Record, TestLogger};
+pub use fmi23_export::types::*;
 
-fmi2_export::fmu_test_harness!();
+fmi23_export::fmu_test_harness!();

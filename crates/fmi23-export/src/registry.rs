@@ -25,7 +25,7 @@ macro_rules! export_fmus {
             &[$($crate::ModelEntry::of::<$model>()),*];
 
         /// The exported FMI 2.0 C API, co-simulation and Model Exchange (defined by
-        /// `fmi2_export::export_fmus!`).
+        /// `fmi23_export::export_fmus!`).
         #[allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
         pub mod c_api {
             use super::MODELS;
@@ -296,7 +296,7 @@ macro_rules! export_fmus {
         }
 
         /// The exported FMI 3.0 C API, co-simulation and Model Exchange (defined by
-        /// `fmi2_export::export_fmus!`).
+        /// `fmi23_export::export_fmus!`).
         #[allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
         pub mod c_api3 {
             use super::MODELS;

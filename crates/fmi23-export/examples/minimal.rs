@@ -1,11 +1,11 @@
 //! A minimal FMU: `y = k·u`, and `x` integrates `y`. Built as a `cdylib`
-//! (`cargo build -p fmi2-export --example minimal` → `target/debug/examples/libminimal.so`),
+//! (`cargo build -p fmi23-export --example minimal` → `target/debug/examples/libminimal.so`),
 //! this file is the whole FMU binary; `examples/minimal_fmu.rs` packages it as `Gain.fmu`.
 
 use std::sync::OnceLock;
 
-use fmi2_export::model::{Dependencies, Model, ModelError, Provenance, Variability, Variable};
-use fmi2_export::table::{Table, Variables};
+use fmi23_export::model::{Dependencies, Model, ModelError, Provenance, Variability, Variable};
+use fmi23_export::table::{Table, Variables};
 
 #[derive(Clone, Default, serde::Serialize, serde::Deserialize)]
 pub struct Gain {
@@ -18,7 +18,7 @@ pub struct Gain {
 fn table() -> Variables<Gain> {
     let mut t = Table::<Gain>::default();
     t.input("u", "1", "Input", |m| m.u, |m, v| m.u = v);
-    fmi2_export::real!(t, "k", Variability::Tunable, None, "Gain"; k);
+    fmi23_export::real!(t, "k", Variability::Tunable, None, "Gain"; k);
     t.output(
         "y",
         None,
@@ -36,8 +36,8 @@ fn table() -> Variables<Gain> {
 impl Model for Gain {
     const MODEL_IDENTIFIER: &'static str = "Gain";
     const GUID: &'static str = "{5b1e3c1a-6f2d-4c1e-9a57-0d0c0ffee001}";
-    const DESCRIPTION: &'static str = "y = k u, x = integral of y (fmi2-export example)";
-    const PROVENANCE: Provenance = fmi2_export::provenance!();
+    const DESCRIPTION: &'static str = "y = k u, x = integral of y (fmi23-export example)";
+    const PROVENANCE: Provenance = fmi23_export::provenance!();
 
     fn variables() -> &'static [Variable<Self>] {
         static TABLE: OnceLock<Variables<Gain>> = OnceLock::new();
@@ -68,4 +68,4 @@ impl Model for Gain {
 }
 
 // The models of this library, and the exported fmi2* symbols.
-fmi2_export::export_fmus!(Gain);
+fmi23_export::export_fmus!(Gain);

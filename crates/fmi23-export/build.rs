@@ -7,6 +7,6 @@ fn main() {
         println!("cargo:rerun-if-changed=src/test_logger.c");
         cc::Build::new()
             .file("src/test_logger.c")
-            .compile("fmi2_export_test_logger");
+            .compile("fmi23_export_test_logger");
     }
 }

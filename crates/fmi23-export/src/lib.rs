@@ -19,13 +19,13 @@
 //! # A minimal model, end to end
 //!
 //! A variable table, then `modelDescription.xml`, then the `.fmu` (this is
-//! `examples/minimal.rs`; `cargo run -p fmi2-export --example minimal --features tools -- DIR`
+//! `examples/minimal.rs`; `cargo run -p fmi23-export --example minimal --features tools -- DIR`
 //! also builds the shared library into the archive).
 //!
 //! ```
 //! use std::sync::OnceLock;
-//! use fmi2_export::model::{Dependencies, Model, ModelError, Variability, Variable};
-//! use fmi2_export::table::{Table, Variables};
+//! use fmi23_export::model::{Dependencies, Model, ModelError, Variability, Variable};
+//! use fmi23_export::table::{Table, Variables};
 //!
 //! /// y = k·u, and x integrates y.
 //! #[derive(Clone, Default, serde::Serialize, serde::Deserialize)]
@@ -34,7 +34,7 @@
 //! fn table() -> Variables<Gain> {
 //!     let mut t = Table::<Gain>::default();
 //!     t.input("u", "1", "input", |m| m.u, |m, v| m.u = v);
-//!     fmi2_export::real!(t, "k", Variability::Tunable, None, "gain"; k);
+//!     fmi23_export::real!(t, "k", Variability::Tunable, None, "gain"; k);
 //!     t.output("y", None, "k·u", Dependencies { step: &[&["u"]], init: &[&["u", "k"]] }, |m| m.y);
 //!     t.output("x", None, "∫y dt", Dependencies::NONE, |m| m.x);
 //!     t.finish()
@@ -44,7 +44,7 @@
 //!     const MODEL_IDENTIFIER: &'static str = "Gain";
 //!     const GUID: &'static str = "{5b1e3c1a-0000-4000-8000-000000000001}";
 //!     const DESCRIPTION: &'static str = "y = k u";
-//!     const PROVENANCE: fmi2_export::model::Provenance = fmi2_export::provenance!();
+//!     const PROVENANCE: fmi23_export::model::Provenance = fmi23_export::provenance!();
 //!     fn variables() -> &'static [Variable<Self>] {
 //!         static T: OnceLock<Variables<Gain>> = OnceLock::new();
 //!         T.get_or_init(table).as_slice()
@@ -61,14 +61,14 @@
 //! }
 //!
 //! // In the cdylib crate this one line also defines the exported fmi2* symbols.
-//! fmi2_export::export_fmus!(Gain);
+//! fmi23_export::export_fmus!(Gain);
 //!
 //! fn main() -> Result<(), Box<dyn std::error::Error>> {
 //!     // modelDescription.xml (feature `tools`), then the .fmu around the built library.
 //!     let xml = (MODELS[0].model_description)()?;
 //!     assert!(xml.contains(r#"<ScalarVariable name="y" valueReference="2""#));
 //!     let so = b"(the bytes of the built libgain.so)";
-//!     let fmu = fmi2_export::package::fmu_archive(&MODELS[0], so, None)?;
+//!     let fmu = fmi23_export::package::fmu_archive(&MODELS[0], so, None)?;
 //!     assert!(fmu.starts_with(b"PK"));
 //!     Ok(())
 //! }

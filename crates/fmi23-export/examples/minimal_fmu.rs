@@ -1,7 +1,7 @@
 //! Packages the `minimal` example as `<DIR>/Gain.fmu` (linux64):
 //! ```text
-//! cargo build -p fmi2-export --example minimal
-//! cargo run -p fmi2-export --features tools --example minimal_fmu -- DIR [path/to/libminimal.so]
+//! cargo build -p fmi23-export --example minimal
+//! cargo run -p fmi23-export --features tools --example minimal_fmu -- DIR [path/to/libminimal.so]
 //! ```
 //! writes `modelDescription.xml`, `binaries/linux64/Gain.so` and `documentation/index.html`.
 
@@ -18,7 +18,7 @@ fn main() -> ExitCode {
         args.next()
             .unwrap_or_else(|| "target/debug/examples/libminimal.so".into()),
     );
-    match fmi2_export::package::write_linux64_fmu(&minimal::MODELS[0], &so, &out) {
+    match fmi23_export::package::write_linux64_fmu(&minimal::MODELS[0], &so, &out) {
         Ok(path) => {
             println!("{}", path.display());
             ExitCode::SUCCESS

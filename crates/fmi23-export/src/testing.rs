@@ -7,7 +7,7 @@ use std::sync::Mutex;
 use super::types::{fmi2CallbackFunctions, fmi2Status};
 
 extern "C" {
-    fn fmi2_export_test_logger(
+    fn fmi23_export_test_logger(
         env: *mut c_void,
         instance: *const c_char,
         status: fmi2Status,
@@ -107,7 +107,7 @@ impl TestLogger {
     /// Callbacks for `fmi2Instantiate` logging into this logger.
     pub fn callbacks(&self) -> fmi2CallbackFunctions {
         fmi2CallbackFunctions {
-            logger: Some(fmi2_export_test_logger),
+            logger: Some(fmi23_export_test_logger),
             allocateMemory: None,
             freeMemory: None,
             stepFinished: None,

@@ -1,6 +1,6 @@
-"""The ``fmi2-export`` crate's example model round-trips through fmpy.
+"""The ``fmi23-export`` crate's example model round-trips through fmpy.
 
-``crates/fmi2-export/examples/minimal.rs`` (``y = k·u``, ``x`` integrates ``y``) is built as a
+``crates/fmi23-export/examples/minimal.rs`` (``y = k·u``, ``x`` integrates ``y``) is built as a
 shared library, packaged as ``Gain.fmu`` by the ``minimal_fmu`` example, validated and simulated
 with fmpy; nothing of the quadrotor is involved.
 """
@@ -32,9 +32,9 @@ def gain_fmu(tmp_path_factory) -> Path:
         pytest.skip("cargo not on PATH")
     if not sys.platform.startswith("linux"):
         pytest.skip("the example is packaged for linux64 only")
-    out = tmp_path_factory.mktemp("fmi2-export")
-    _cargo("build", "--quiet", "-p", "fmi2-export", "--example", "minimal")
-    _cargo("run", "--quiet", "-p", "fmi2-export", "--features", "tools", "--example",
+    out = tmp_path_factory.mktemp("fmi23-export")
+    _cargo("build", "--quiet", "-p", "fmi23-export", "--example", "minimal")
+    _cargo("run", "--quiet", "-p", "fmi23-export", "--features", "tools", "--example",
            "minimal_fmu", "--", str(out), str(SO))
     fmu = out / "Gain.fmu"
     assert fmu.is_file()
@@ -45,7 +45,7 @@ def test_example_fmu_is_valid(gain_fmu):
     assert validate_fmu(str(gain_fmu)) == []
     md = read_model_description(str(gain_fmu))
     assert md.coSimulation.modelIdentifier == "Gain"
-    assert md.generationTool.startswith("fmi2-export ")
+    assert md.generationTool.startswith("fmi23-export ")
     by_name = {v.name: v for v in md.modelVariables}
     assert by_name["u"].causality == "input"
     assert by_name["k"].causality == "parameter"
