@@ -280,14 +280,13 @@ fn nominals() {
     let hover = (2.0 * 9.81 / (4.0 * 8e-6f64)).sqrt();
     assert!(n[..12].iter().all(|&v| v == 1.0));
     assert!(n[12..].iter().all(|&v| v == hover), "{n:?}");
-    // The XML declares the same (FMI's default 1 left out), for masters that read it there.
-    for xml in [
-        quadrotor_fmu::fmi::xml::model_description::<Plant>().unwrap(),
-        quadrotor_fmu::fmi::xml3::model_description3::<Plant>().unwrap(),
-    ] {
-        assert_eq!(xml.matches(&format!(r#"nominal="{hover}""#)).count(), 4);
-        assert_eq!(xml.matches("nominal=").count(), 4);
-    }
+    // FMI 2.0's XML declares the same (FMI's default 1 left out), for masters that read it
+    // there; FMI 3.0's does not (rust-fmi 0.8 refuses the attribute on a Float64).
+    let xml = quadrotor_fmu::fmi::xml::model_description::<Plant>().unwrap();
+    assert_eq!(xml.matches(&format!(r#"nominal="{hover}""#)).count(), 4);
+    assert_eq!(xml.matches("nominal=").count(), 4);
+    let xml3 = quadrotor_fmu::fmi::xml3::model_description3::<Plant>().unwrap();
+    assert_eq!(xml3.matches("nominal=").count(), 0);
 }
 
 /// An FMU state taken in Continuous-Time Mode restores the states; a model without continuous

@@ -195,7 +195,10 @@ def test_each_page_lists_every_output_dependency_of_the_model_structure(pages, f
     for model, (_, root, variables) in pages.items():
         md = fmpy.read_model_description(str(fmu_dir / f"{model}.fmu"))
         order = list(variables)
-        step = {u.variable.name: [d.name for d in u.dependencies] for u in md.outputs}
+        # An output that is a continuous state (the plant's, Model Exchange) also depends on
+        # itself in the XML; the page says so once rather than in every row.
+        step = {u.variable.name: [d.name for d in u.dependencies if d.name != u.variable.name]
+                for u in md.outputs}
         init = {u.variable.name: [d.name for d in u.dependencies] for u in md.initialUnknowns}
         seen = []
         for outputs, inputs, listed, counted in _dependency_rows(root):
@@ -211,7 +214,15 @@ def test_each_page_lists_every_output_dependency_of_the_model_structure(pages, f
                     assert [n for n in listed if n in ins] == sorted(ins, key=order.index)
         assert sorted(seen) == sorted(set(step) | set(init)), model
         assert len(seen) == len(set(seen)), model
-    # the plant and the scenario have no direct feedthrough, the sensor one input per output
-    assert all(not inputs for _, inputs, _, _ in _dependency_rows(pages[PLANT_FMU][1]))
+    # the plant and the scenario have no direct feedthrough, the sensor one input per output;
+    # the plant's derivative rows name what <Derivatives> lists (inputs and states)
+    plant_rows = _dependency_rows(pages[PLANT_FMU][1])
+    assert all(not inputs for outs, inputs, _, _ in plant_rows if not outs[0].startswith("der("))
+    md = fmpy.read_model_description(str(fmu_dir / f"{PLANT_FMU}.fmu"))
+    order = list(pages[PLANT_FMU][2])
+    derivatives = {u.variable.name: sorted((d.name for d in u.dependencies), key=order.index)
+                   for u in md.derivatives}
+    rows = {o: inputs for outs, inputs, _, _ in plant_rows for o in outs if o.startswith("der(")}
+    assert rows == derivatives and len(rows) == 16
     sensor = _dependency_rows(pages["QuadrotorSensor"][1])
     assert all(outs == [f"measured.{i[0]}"] for outs, i, _, _ in sensor)

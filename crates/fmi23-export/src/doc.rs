@@ -9,7 +9,8 @@ use quick_xml::Reader;
 use super::instance::type_name;
 use super::model::{Causality, Model, Variable};
 use super::xml::{
-    check_table, dependency_indices, initial_unknown, start_value, variability_attr, Xml, XmlError,
+    check_table, dependency_indices, initial_unknown_of, is_derivative, start_value,
+    variability_attr, Xml, XmlError,
 };
 
 const STYLE: &str = "body{font-family:sans-serif;max-width:72em;margin:1em auto;padding:0 1em}\
@@ -107,7 +108,8 @@ const LISTED_PARAMETERS: usize = 8;
 /// dependencies, and those dependencies by name.
 struct DependencyRow {
     unknowns: Vec<&'static str>,
-    /// `<Outputs>`: the inputs at communication points; None for a calculated parameter.
+    /// `<Outputs>`: the inputs at communication points (`<Derivatives>`: the inputs and states
+    /// of a state derivative); None for a calculated parameter.
     step: Option<Vec<&'static str>>,
     /// `<InitialUnknowns>`: the inputs, then the parameters, in Initialization Mode; None for
     /// an output that is not an initial unknown.
@@ -126,13 +128,17 @@ fn dependency_rows<M: Model>() -> Vec<DependencyRow> {
         |idx: Vec<usize>| -> Vec<&'static str> { idx.into_iter().map(|i| vars[i].name).collect() };
     let mut keys: Vec<DependencyKey> = Vec::new();
     let mut rows: Vec<DependencyRow> = Vec::new();
+    let states = M::CONTINUOUS_STATES;
     for v in vars {
         let output = v.causality == Causality::Output;
-        if !output && !initial_unknown(v) {
+        let derivative = is_derivative(v, states);
+        let initial = initial_unknown_of(v, states);
+        if !output && !initial {
             continue;
         }
-        let step = output.then(|| dependency_indices(vars, v.dependencies.step));
-        let init = initial_unknown(v).then(|| dependency_indices(vars, v.dependencies.init));
+        // A derivative's knowns are the inputs and the states it depends on (<Derivatives>).
+        let step = (output || derivative).then(|| dependency_indices(vars, v.dependencies.step));
+        let init = initial.then(|| dependency_indices(vars, v.dependencies.init));
         let key = (step, init);
         if let Some(i) = keys.iter().position(|k| *k == key) {
             rows[i].unknowns.push(v.name);
@@ -192,7 +198,10 @@ const DEPENDENCY_INTRO: &str = "Generated from the variable table, as modelDescr
 ModelStructure. At communication points (Outputs): the inputs whose value reaches the output \
 without a step (direct feedthrough); none means the output changes only in fmi2DoStep, so a \
 master may read it before setting the inputs. In Initialization Mode (InitialUnknowns): the \
-inputs and parameters the output is computed from until fmi2ExitInitializationMode.";
+inputs and parameters the output is computed from until fmi2ExitInitializationMode. For a \
+Model Exchange model, the state derivatives der(...) are listed too, with the inputs and states \
+they depend on (Derivatives); an output that is a continuous state also depends on that state \
+itself, which modelDescription.xml lists and this table leaves out.";
 
 fn dependency_section<M: Model>(x: &mut Xml) -> Result<(), XmlError> {
     x.start("section", &[("id", "dependencies")])?;
