@@ -1,8 +1,10 @@
 """An independent importer: rust-fmi's `fmi` crate (crates.io) loads the packaged FMUs, FMI 2.0 and
 FMI 3.0, and runs the four-FMU loop (crates/fmi-import-check, its own workspace: the importer's
-bindgen build needs libclang, which make test's set-up installs). Its two runs must equal each
-other bit for bit (the binary checks), and its ISE must equal, bit for bit, what fmpy gives under
-the same Jacobi master (tests/python/jacobi.py): three importers, one answer."""
+bindgen build needs libclang, which make test's set-up installs), then the loop again with the
+plant loaded as Model Exchange and integrated by the master (classical RK4, the co-simulation
+plant's arithmetic). Its four runs must equal each other bit for bit (the binary checks), and its
+ISE must equal, bit for bit, what fmpy gives under the same Jacobi master
+(tests/python/jacobi.py): three importers, one answer."""
 
 import struct
 import subprocess
@@ -33,6 +35,8 @@ def test_rust_fmi_runs_both_versions_and_agrees_with_fmpy(checker):
                           timeout=300)
     assert proc.returncode == 0, proc.stderr
     assert "FMI 2.0 and FMI 3.0: 96000 values each, equal bit for bit" in proc.stdout
+    assert ("Model Exchange plant (RK4 by the master), FMI 2.0 and FMI 3.0: 96000 values each, "
+            "equal bit for bit to co-simulation") in proc.stdout
     ise_line = next(line for line in proc.stdout.splitlines() if line.startswith("ise "))
     rust_fmi = [struct.unpack(">d", bytes.fromhex(h))[0] for h in ise_line.split()[1:]]
     fmpy = jacobi_loop(FMU_DIR, 2.0 - 5e-4, 1e-3, zero_start=False)["ise"]
