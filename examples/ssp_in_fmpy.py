@@ -3,10 +3,11 @@
     python ssp_in_fmpy.py                        # CGNFTSMC on the paper helix, 40 s
     python ssp_in_fmpy.py --stop 5 --controller 3 --scenario 4
 
-The .ssp holds the four FMUs, their connections (SystemStructure.ssd) and a parameter set
-(resources/QuadrotorLoop.ssv) bound to the system. Two things fmpy 0.3's `simulate_ssp` does
-not do, done here: it applies only the `parameter_set` it is given (not the .ssd's bindings),
-and it sets a Boolean from `value != 0.0` (the .ssv's "false" would be true). fmpy's master is
+The .ssp holds the four FMUs, their connections (SystemStructure.ssd) and one parameter set per
+component (resources/Controller.ssv, ...), bound on that component with the FMU's own variable
+names. Two things fmpy 0.3's `simulate_ssp` does not do, done here: it applies only the
+`parameter_set` it is given (not the .ssd's bindings), by names `<component>.<variable>`, and
+it sets a Boolean from `value != 0.0` (the .ssv's "false" would be true). fmpy's master is
 Jacobi: every FMU steps on the others' outputs of the step before, so the measured pose and
 the command arrive one step late (README, "Masters, side by side").
 """
@@ -21,16 +22,19 @@ from fmpy.ssp.ssd import ParameterSet, read_ssd
 
 
 def bound_parameters(ssp: Path, overrides: dict) -> ParameterSet:
-    """The .ssd's bound parameter sets as one fmpy ParameterSet, Booleans as 1.0 / 0.0."""
+    """Every component's bound parameter sets as one fmpy ParameterSet, names prefixed by the
+    component's (`Controller.controller`), Booleans as 1.0 / 0.0."""
     merged = ParameterSet(name="bound parameters")
-    for binding in read_ssd(str(ssp)).system.parameterBindings:
-        for parameter_set in binding.parameterValues:
-            for p in parameter_set.parameters:
-                if p.type == "Boolean":
-                    p.value = 1.0 if str(p.value).lower() in ("true", "1") else 0.0
-                if p.name in overrides:
-                    p.value = overrides[p.name]
-                merged.parameters.append(p)
+    for component in read_ssd(str(ssp)).system.elements:
+        for binding in component.parameterBindings:
+            for parameter_set in binding.parameterValues:
+                for p in parameter_set.parameters:
+                    p.name = f"{component.name}.{p.name}"
+                    if p.type == "Boolean":
+                        p.value = 1.0 if str(p.value).lower() in ("true", "1") else 0.0
+                    if p.name in overrides:
+                        p.value = overrides[p.name]
+                    merged.parameters.append(p)
     return merged
 
 
@@ -46,8 +50,8 @@ def main() -> None:
     args = parser.parse_args()
     ssp = args.ssp or quadfmu.RunConfig().fmu_dir / "QuadrotorLoop.ssp"
 
-    # Parameters are named <component>.<variable>, as the .ssv binds them (components
-    # Scenario, Sensor, Controller, Plant).
+    # Parameters are named <component>.<variable> for fmpy (components Scenario, Sensor,
+    # Controller, Plant); each component's .ssv names the variable alone.
     parameters = bound_parameters(ssp, {"Controller.controller": str(args.controller),
                                         "Scenario.scenario": str(args.scenario)})
     # stop just short of a multiple of h: the steps from t_k < stop, as quadfmu.run takes them

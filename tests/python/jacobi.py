@@ -4,12 +4,14 @@ At each step every FMU (in quadfmu.interop.ssp.COMPONENTS order) gets its inputs
 after the previous step, steps, and then its outputs are read; time accumulates (``time += h``
 while ``time < stop``) as in fmpy's SSP master. The connections are quadfmu.interop.container.links.
 ``zero_start``: every connected value starts at 0.0 (fmpy's SSP master) instead of the FMUs'
-outputs after initialisation (libcosim).
+outputs after initialisation (libcosim). ``start_values``: Real values set on an FMU (by model
+name) after instantiation, before initialisation, as fmpy's SSP master sets its parameter set.
 """
 
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Mapping
 
 import fmpy
 import numpy as np
@@ -22,10 +24,12 @@ from quadfmu.interop.container import ORDER, SCENARIO_FMU, links
 class _Fmi3:
     """An FMI 3.0 co-simulation instance behind FMU2Slave's few calls used here."""
 
-    def __init__(self, path: Path, md, model: str, name: str) -> None:
+    def __init__(self, path: Path, md, model: str, name: str,
+                 start: Mapping[str, float] | None = None) -> None:
         self.s = FMU3Slave(guid=md.guid, unzipDirectory=fmpy.extract(str(path)),
                            modelIdentifier=model, instanceName=name)
         self.s.instantiate()
+        _set_start(self.s.setFloat64, md, start)
         self.s.enterInitializationMode(startTime=0.0)
         self.s.exitInitializationMode()
         self.getReal, self.setReal = self.s.getFloat64, self.s.setFloat64
@@ -35,14 +39,22 @@ class _Fmi3:
         self.s.doStep(t, h)
 
 
-def _initialized(path: Path, md, model: str, name: str):
-    """The FMU at ``path`` instantiated and initialised at time 0 (FMI 2.0 or 3.0)."""
+def _set_start(set_real, md, start: Mapping[str, float] | None) -> None:
+    """Set the Real start values ``start`` (name -> value) through ``set_real``."""
+    if start:
+        vrs = {v.name: v.valueReference for v in md.modelVariables}
+        set_real([vrs[n] for n in start], [float(v) for v in start.values()])
+
+
+def _initialized(path: Path, md, model: str, name: str, start: Mapping[str, float] | None = None):
+    """The FMU at ``path`` instantiated, ``start`` set, and initialised at time 0 (FMI 2.0 or 3.0)."""
     if md.fmiVersion.startswith("3"):
-        return _Fmi3(path, md, model, name)
+        return _Fmi3(path, md, model, name, start)
     s = FMU2Slave(guid=md.guid, unzipDirectory=fmpy.extract(str(path)), modelIdentifier=model,
                   instanceName=name)
     s.instantiate()
     s.setupExperiment(startTime=0.0)
+    _set_start(s.setReal, md, start)
     s.enterInitializationMode()
     s.exitInitializationMode()
     return s
@@ -53,7 +65,8 @@ LOGGED = {"x": ("QuadrotorPlant", "x"), "z": ("QuadrotorPlant", "z"),
 
 
 def jacobi_loop(fmu_dir: Path, stop: float, h: float, zero_start: bool,
-                log_all: bool = False) -> dict[str, np.ndarray]:
+                log_all: bool = False,
+                start_values: Mapping[str, Mapping[str, float]] | None = None) -> dict[str, np.ndarray]:
     """Logged values after each step (``x``, ``z``, ``thrust``; with ``log_all`` also ``all``,
     every connected value, in sorted (model, output) order) and the scenario's ``ise`` at the
     end. FMI 2.0 or FMI 3.0 FMUs, as ``fmu_dir`` holds."""
@@ -61,7 +74,8 @@ def jacobi_loop(fmu_dir: Path, stop: float, h: float, zero_start: bool,
     try:
         for name, model in ssp.COMPONENTS:
             md = fmpy.read_model_description(str(fmu_dir / f"{model}.fmu"))
-            fmus[model] = _initialized(fmu_dir / f"{model}.fmu", md, model, name)
+            fmus[model] = _initialized(fmu_dir / f"{model}.fmu", md, model, name,
+                                       (start_values or {}).get(model))
             vrs[model] = {v.name: v.valueReference for v in md.modelVariables}
         wiring = links({m: list(fmpy.read_model_description(str(fmu_dir / f"{m}.fmu")).modelVariables)
                         for m in ORDER})

@@ -3,10 +3,16 @@
 * every connection against the FMUs' own modelDescription.xml (inside the archive): the names
   exist, output → input, the types (Real/Integer/Boolean only) and units agree, every input is
   fed exactly once, and the list is the container's (quadfmu.interop.container.links);
-* the .ssd and .ssv validate against the SSP 1.0 XSDs (fmpy's copies); a broken one does not;
+* the .ssd and the .ssv files validate against the SSP 1.0 XSDs (fmpy's copies); a broken one
+  does not;
 * two builds are byte-identical, the FMUs inside are the built ones;
-* no bound name repeats its component's name (OMSimulator's Python SSP layer would drop it);
-* the parameters bound in the .ssv reach the FMUs (a changed scenario code changes the run);
+* every component binds its own .ssv with bare names, and there is no system-level binding (the
+  form OMSimulator 3.0's importers and SSP 1.0 take for an FMU component);
+* no bound name repeats its component's name or OMSimulator's path (its Python SSP layer would
+  drop that part);
+* the parameters bound in the .ssv files reach the FMUs through fmpy's master (a changed scenario
+  code changes the run; a controller gain added to the controller's .ssv changes the trajectory,
+  bit for bit as the hand-written Jacobi loop with that gain, and J as quadfmu.run's with it);
 * fmpy's SSP master is the Jacobi master quadfmu.interop.ssp describes: bit for bit against a hand-written
   Jacobi loop over the same FMUs (connectors start at 0, every FMU stepped on the outputs of the
   previous step, so the controller measures the pose one step late and the plant applies the
@@ -35,6 +41,10 @@ NS = {"ssd": ssp.NS["ssd"], "ssc": ssp.NS["ssc"], "ssv": ssp.NS["ssv"]}
 #: The paper scenario, shortened (J is almost all start-up: 10 s hold most of the 40 s ISE).
 STOP = 10.0
 H = 1e-3
+#: A non-default controller gain bound through the controller's .ssv: the tracking
+#: differentiator's speed on x (default 30). It costs +17 % on J over 2 s in both masters
+#: (measured: quadfmu.run 3.7108 -> 4.3447, fmpy's SSP master 3.7309 -> 4.3713).
+GAIN, GAIN_VALUE = "x.td.r1", 10.0
 #: Relative tolerance on J (ISE x + y + z) of the SSP run in fmpy against the fmpy loop at
 #: h = 1 ms. Two things separate them, both from fmpy's Jacobi master (quadfmu.interop.ssp): the
 #: controller gets the sensor's measurement of y_{k-1} and the plant applies u_{k-1} instead of
@@ -117,43 +127,105 @@ def test_ssd_and_ssv_validate_against_the_ssp_1_0_schema(ssp_path, tmp_path):
     with zipfile.ZipFile(ssp_path) as z, zipfile.ZipFile(broken, "w") as out:
         for info in z.infolist():
             data = z.read(info)
-            if info.filename == ssp.SSV:
+            if info.filename == ssp.SSVS["Scenario"]:
                 data = data.replace(b'<ssv:Integer value="1"', b'<ssv:Integer value="one"', 1)
             out.writestr(info, data)
-    with pytest.raises(ValueError, match="QuadrotorLoop.ssv"):
+    with pytest.raises(ValueError, match="resources/Scenario.ssv"):
         ssp.validate(broken)
 
 
-def test_no_bound_name_repeats_its_component(ssp_path):
-    # OMSimulator 3.0's Python SSP layer drops every part of a bound name that occurs in the
-    # component's path (quadfmu.interop.ssp): with a component "scenario", "scenario.scenario"
-    # reached it as "scenario." and crashed it. Every bound name here is <Component>.<variable>
-    # with no part of <variable> equal to the component's or the system's name; so are the names
-    # of the tuned sets, which a user binds to the Controller component.
+def _with_controller_parameter(src: Path, out: Path, name: str, value: float) -> Path:
+    """A copy of the archive whose controller .ssv also binds the Real ``name`` = ``value``."""
+    entry = (f'    <ssv:Parameter name="{name}">\n      <ssv:Real value="{value!r}" />\n'
+             f'    </ssv:Parameter>\n  </ssv:Parameters>').encode()
+    with zipfile.ZipFile(src) as z, zipfile.ZipFile(out, "w") as o:
+        for info in z.infolist():
+            data = z.read(info)
+            if info.filename == ssp.SSVS["Controller"]:
+                assert data.count(b"  </ssv:Parameters>") == 1
+                data = data.replace(b"  </ssv:Parameters>", entry)
+            o.writestr(info, data)
+    return out
+
+
+def test_every_component_binds_its_own_ssv_with_bare_names(ssp_path):
+    """One ``<ssd:ParameterBinding source="resources/<Component>.ssv"/>`` in each component's
+    ``<ssd:ParameterBindings>``, names as the FMU's variables (no component prefix), no
+    ``prefix`` attribute, no mapping, and no binding on the system.
+
+    The form OMSimulator 3.0 takes on both of its import paths (read in OpenModelica/OMSimulator
+    2940ef1, v3.0.0-167, and b3cd458):
+
+    * the Python SSP layer: ``src/OMSimulatorPython/utils.py``, ``parseElements`` calls
+      ``parseParameterBindings(component, ...)``, which keeps a ``source`` .ssv found among the
+      archive's files (``ssp.py``, ``SSP._extract_ssp``); ``instantiated_model.py``,
+      ``InstantiatedModel.setStartValuesFromElements`` → ``setStartValuesFromSSV`` →
+      ``setStartValues`` resolves each bare name under ``<system>.<Component>`` (``validate_cref``,
+      ``map_cref``, ``validatePath``); OMSimulator's own testsuite binds bare names this way
+      (``testsuite/tests/simulation/SimpleSimulation10.py``, ``Gain1.k`` from ``k``);
+    * the C++ importer (``oms_importFile``): ``src/OMSimulatorLib/ComponentFMUCS.cpp``,
+      ``ComponentFMUCS::NewComponent`` (the component's ``ssd:ParameterBindings`` →
+      ``Values::importFromSnapshot`` in ``Values.cpp``), applied in
+      ``ComponentFMUCS::instantiate`` → ``setResourcesHelper1`` with ``getValidCref`` (a bare
+      name as it is).
+
+    Neither reads the binding's ``prefix`` attribute, hence none here; fmpy reads the
+    components' bindings (``fmpy/ssp/ssd.py``, ``_handle_element``) and quadfmu applies them
+    (``quadfmu.interop.ssp.bound_parameters``).
+    """
+    system = _ssd(ssp_path).find("ssd:System", NS)
+    assert system.find("ssd:ParameterBindings", NS) is None, "no system-level binding"
     with zipfile.ZipFile(ssp_path) as z:
-        ssv = ET.fromstring(z.read(ssp.SSV))
-    names = [p.get("name") for p in ssv.iterfind("ssv:Parameters/ssv:Parameter", NS)]
-    components = {name for name, _ in ssp.COMPONENTS}
-    assert {n.split(".", 1)[0] for n in names} == components
-    assert "Scenario.scenario" in names and "Controller.controller" in names
-    for n in names:
-        component, variable = n.split(".", 1)
-        assert not set(variable.split(".")) & {ssp.LOOP, component}, n
+        ssv_files = {n for n in z.namelist() if n.endswith(".ssv")}
+        seen = {}
+        for comp in system.iterfind("ssd:Elements/ssd:Component", NS):
+            name = comp.get("name")
+            children = [c.tag.split("}")[1] for c in comp]
+            assert children == ["Connectors", "ParameterBindings"], (name, children)
+            (binding,) = comp.findall("ssd:ParameterBindings/ssd:ParameterBinding", NS)
+            assert binding.attrib == {"source": f"resources/{name}.ssv"}, (name, binding.attrib)
+            assert list(binding) == [], "no inline values, no mapping"
+            ssv = ET.fromstring(z.read(binding.get("source")))
+            names = [p.get("name") for p in ssv.iterfind("ssv:Parameters/ssv:Parameter", NS)]
+            assert names == list(ssp.SSV_PARAMETERS[name]), name
+            variables = _model_variables(ssp_path, comp.get("source"))
+            for n in names:
+                assert variables[n].get("causality") == "parameter", (name, n)  # the FMU's own name
+            seen[name] = binding.get("source")
+    assert set(seen) == {name for name, _ in ssp.COMPONENTS}
+    assert set(seen.values()) == ssv_files == set(ssp.SSVS.values()), "one .ssv per component"
+
+
+def test_no_bound_name_repeats_its_component(ssp_path):
+    # OMSimulator 3.0's Python SSP layer maps a component to model.root.<Component> and drops every
+    # part of a bound name that occurs in that path (quadfmu.interop.ssp): with a component
+    # "scenario", "scenario.scenario" reached it as "scenario." and crashed it. No part of a
+    # bound name here equals its component's name, "model", "root" or the system's name; nor do
+    # the names of the tuned sets, which a user binds to the Controller component.
+    with zipfile.ZipFile(ssp_path) as z:
+        names = {c: [p.get("name") for p in ET.fromstring(z.read(f)).iterfind(
+                     "ssv:Parameters/ssv:Parameter", NS)] for c, f in ssp.SSVS.items()}
+    assert "scenario" in names["Scenario"] and "controller" in names["Controller"]
+    for component, variables in names.items():
+        for n in variables:
+            assert not set(n.split(".")) & {ssp.LOOP, component, "model", "root"}, (component, n)
     root = Path(__file__).resolve().parents[2]
     for path in sorted((root / "tuning").rglob("*.ssv")):
         for p in ET.parse(path).getroot().iterfind("ssv:Parameters/ssv:Parameter", NS):
             ssp.check_names("Controller", p.get("name"))
-    with pytest.raises(ValueError, match="'scenario' repeats its path QuadrotorLoop.scenario"):
+    with pytest.raises(ValueError, match="'scenario' repeats its path model.root.scenario"):
         ssp.check_names("scenario", "scenario")
     with pytest.raises(ValueError, match="'Plant'"):
         ssp.check_names("Plant", "Plant.x")
+    with pytest.raises(ValueError, match="'root'"):
+        ssp.check_names("Plant", "root.x")
 
 
 def test_archive_is_deterministic_and_holds_the_built_fmus(ssp_path, fmu_dir, tmp_path):
     again = ssp.build_ssp(fmu_dir, tmp_path / "again.ssp")
     assert again.read_bytes() == ssp_path.read_bytes()
     with zipfile.ZipFile(ssp_path) as z:
-        assert z.namelist()[:2] == [ssp.SSD, ssp.SSV]
+        assert z.namelist()[:5] == [ssp.SSD, *(ssp.SSVS[name] for name, _ in ssp.COMPONENTS)]
         for _, model in ssp.COMPONENTS:
             assert z.read(f"resources/{model}.fmu") == (fmu_dir / f"{model}.fmu").read_bytes()
 
@@ -173,15 +245,47 @@ def test_bound_parameters_reach_the_fmus(ssp_path, tmp_path):
     with zipfile.ZipFile(ssp_path) as z, zipfile.ZipFile(hover, "w") as out:
         for info in z.infolist():
             data = z.read(info)
-            if info.filename == ssp.SSV:
-                data = data.replace(b'name="Scenario.scenario">\n      <ssv:Integer value="1"',
-                                    b'name="Scenario.scenario">\n      <ssv:Integer value="2"')
+            if info.filename == ssp.SSVS["Scenario"]:
+                data = data.replace(b'name="scenario">\n      <ssv:Integer value="1"',
+                                    b'name="scenario">\n      <ssv:Integer value="2"')
                 assert b'value="2"' in data
             out.writestr(info, data)
     rows = ssp.simulate(hover, stop_time=0.05, step_size=H)
     assert rows["Scenario.z_ref"][-1] == 1.0 and rows["Scenario.x_ref"][-1] == 0.0
     rows = ssp.simulate(ssp_path, stop_time=0.05, step_size=H)
     assert rows["Scenario.z_ref"][-1] > 2.0  # the paper's climbing helix
+
+
+def test_a_gain_bound_on_the_controller_reaches_the_fmu(ssp_path, fmu_dir, tmp_path):
+    """A gain added to the controller's .ssv (bare name, as a tuned set binds it) changes the run
+    in fmpy's SSP master, bit for bit as the hand-written Jacobi loop with that start value, and
+    J moves as quadfmu.run's with that gain (within RTOL_J of it, +17 % from the default)."""
+    tuned = _with_controller_parameter(ssp_path, tmp_path / "gain.ssp", GAIN, GAIN_VALUE)
+    ssp.validate(tuned)
+    values = {p.name: p.value for p in ssp.bound_parameters(tuned).parameters}
+    assert float(values[f"Controller.{GAIN}"]) == GAIN_VALUE
+    # bit for bit against the same Jacobi master with the gain set before initialisation
+    stop = 1.0
+    rows = ssp.simulate(tuned, stop_time=stop, step_size=H)
+    hand = jacobi_loop(fmu_dir, stop, H, zero_start=True,
+                       start_values={"QuadrotorController": {GAIN: GAIN_VALUE}})
+    default = ssp.simulate(ssp_path, stop_time=stop, step_size=H)
+    for name, column in (("x", "Plant.x"), ("z", "Plant.z"), ("thrust", "Controller.thrust")):
+        np.testing.assert_array_equal(rows[column], hand[name], err_msg=column)
+    assert np.max(np.abs(rows["Plant.x"] - default["Plant.x"])) > 1e-3  # the gain moved x
+    # J over 2 s against quadfmu.run (the fmpy loop, no delay) with the same gain
+    stop = 2.0
+    j_ssp = {}
+    for label, path in (("default", ssp_path), ("gain", tuned)):
+        r = ssp.simulate(path, stop_time=stop - H / 2, step_size=H)
+        j_ssp[label] = sum(float(r[f"Scenario.ise.{a}"][-1]) for a in "xyz")
+    loop = run(RunConfig(fmu_dir=fmu_dir, controller=1, scenario="paper", step=H, stop=stop,
+                         start_values={GAIN: GAIN_VALUE}))
+    j_loop = sum(compute_metrics(loop)["ise"][a] for a in "xyz")
+    print(f"J over {stop} s: SSP default {j_ssp['default']:.6g}, SSP {GAIN}={GAIN_VALUE} "
+          f"{j_ssp['gain']:.6g}, quadfmu.run {GAIN}={GAIN_VALUE} {j_loop:.6g}")
+    assert j_ssp["gain"] / j_ssp["default"] - 1 > 0.1
+    assert abs(j_ssp["gain"] / j_loop - 1) < RTOL_J
 
 
 def test_fmpy_ssp_master_is_a_jacobi_master_bit_for_bit(ssp_path, fmu_dir):

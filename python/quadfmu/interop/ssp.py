@@ -9,20 +9,44 @@ Parameterization") of
   (QuadrotorScenario), ``Sensor`` (QuadrotorSensor), ``Controller`` (QuadrotorController) and
   ``Plant`` (QuadrotorPlant); on
   each, one connector per connected variable (Real, Integer or Boolean: any other type is an
-  error) and, on the scenario, its metric outputs; the connections; the units the connectors
-  use; the default experiment (0–40 s);
-* ``resources/<model>.fmu``: the four FMUs, byte for byte as ``./build-fmu`` packaged them;
-* ``resources/QuadrotorLoop.ssv``: the parameter values, bound at the system level (names
-  ``<component>.<variable>``, SSP 1.0's hierarchical names, e.g. ``Scenario.scenario``),
-  referenced from the .ssd: :data:`SSV_PARAMETERS` at the FMUs' start values.
+  error) and, on the scenario, its metric outputs, and one parameter binding; the connections;
+  the units the connectors use; the default experiment (0–40 s);
+* ``resources/<Component>.ssv`` (:data:`SSVS`): each component's parameter values, bound on that
+  component (``<ssd:Component><ssd:ParameterBindings><ssd:ParameterBinding
+  source="resources/Controller.ssv"/>``) with the FMU's own variable names (``controller``,
+  ``mass``, ``sigma.x``, no component prefix): :data:`SSV_PARAMETERS` at the FMUs' start values.
+  There is no system-level binding;
+* ``resources/<model>.fmu``: the four FMUs, byte for byte as ``./build-fmu`` packaged them.
+
+Why one binding per component with bare names (SSP 1.0's form for an FMU component: "the names
+provided in the parameter source must match the names of the FMU variables", the XSD's
+``ParameterBinding`` documentation), read in OpenModelica/OMSimulator 2940ef1 (v3.0.0-167, the
+source of the 3.0.0.post* PyPI releases) and b3cd458:
+
+* OMSimulator 3.0's Python SSP layer (``OMSimulator.SSP(path).instantiate()``) reads a
+  component's bindings in ``OMSimulatorPython/utils.py`` ``parseElements`` →
+  ``parseParameterBindings`` (a ``source`` .ssv, looked up among the archive's files by its path,
+  or inline ``ssd:ParameterValues``), and ``InstantiatedModel.setStartValuesFromElements`` →
+  ``setStartValuesFromSSV`` → ``setStartValues`` resolves each bare name under the component
+  (``validate_cref``, ``map_cref``: ``model.root.Controller.controller``). It takes a
+  system-level binding with ``<component>.<variable>`` names too (``setStartValuesFromSSV`` of the
+  system, ``map_cref``), but both paths end in ``validatePath``, which drops every part of the name
+  that also occurs in the mapped path ``model.root.<Component>`` (:func:`check_names`), and since
+  2940ef1's parent (#1629) a name that does not resolve is set silently to nothing (``_setReal``
+  no longer raises). It ignores the binding's ``prefix`` attribute.
+* Its C++ importer (``oms_importFile``) reads a component's bindings in
+  ``ComponentFMUCS::NewComponent`` (``Values::importFromSnapshot``: a ``source`` .ssv or inline
+  ``ssd:ParameterValues``, optionally with an ``ssd:ParameterMapping``) and applies them in
+  ``ComponentFMUCS::instantiate`` → ``setResourcesHelper1`` with ``getValidCref`` (a bare name as
+  it is, ``<Component>.<name>`` stripped of the component's name); a system-level binding goes
+  through ``setResourcesHelper2``, which splits each name at its first dot. It ignores ``prefix``
+  too.
 
 The components are capitalised so that no part of a bound parameter's name equals its
-component's name (:func:`check_names`): OMSimulator 3.0's Python SSP layer
-(``OMSimulatorPython/instantiated_model.py``, ``validatePath``, read at OpenModelica/OMSimulator
-b3cd458) drops every part of a parameter's name that also occurs in the component's path, so a
+component's name (:func:`check_names`): OMSimulator's ``validatePath`` drops such parts, so a
 component ``scenario`` made ``scenario.scenario`` the name ``scenario.``, and OMSimulator failed
-with ``Unknown signal "model.root.scenario."`` and a segmentation fault at instantiation. Its
-C++ importer (``oms_importFile``) splits the name at the first dot and takes either form.
+with ``Unknown signal "model.root.scenario."`` and a segmentation fault at instantiation (measured
+at b3cd458 with the system-level binding this module wrote until then).
 
 The connections are :func:`quadfmu.interop.container.links` — the same list the container FMU is built
 from: every input is fed by the one output of another FMU with the same name and type, the
@@ -33,9 +57,12 @@ fmpy's SSP master (``fmpy.ssp.simulation.simulate_ssp``, fmpy 0.3.32, read from 
   * validates the .ssd against the SSP 1.0 schema it ships (so does :func:`validate`, with the
     same XSDs, for the .ssd and the .ssv);
   * sets every connector's value to 0.0, instantiates each FMU and applies the ``parameter_set``
-    argument only — it reads the .ssd's parameter bindings but does not apply them, so
-    :func:`simulate` passes the bound .ssv; and it sets a Boolean from ``value != 0.0``, so the
-    string ``"false"`` of an .ssv would become true: :func:`simulate` hands it numbers;
+    argument only, by name ``<component>.<variable>`` (``set_parameters``) — it reads the .ssd's
+    parameter bindings, the components' as well as the system's (``fmpy.ssp.ssd._handle_element``,
+    the .ssv from the archive), but does not apply them, so :func:`simulate` passes
+    :func:`bound_parameters`, every component's .ssv with its names prefixed by the component's;
+    and it sets a Boolean from ``value != 0.0``, so the string ``"false"`` of an .ssv would become
+    true: :func:`simulate` hands it numbers;
   * then, at each step t_k (``time += step_size`` while ``time < stop_time``): for each component
     in document order set its input connectors' values, ``fmi2DoStep(t_k, h)``, read its output
     connectors; only after all components have stepped are the connections applied. That is a
@@ -71,7 +98,6 @@ from ..paths import default_fmu_dir
 
 LOOP = "QuadrotorLoop"
 SSD = "SystemStructure.ssd"
-SSV = f"resources/{LOOP}.ssv"
 
 NS = {
     "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
@@ -86,6 +112,14 @@ COMPONENTS: tuple[tuple[str, str], ...] = (
     ("Scenario", SCENARIO_FMU), ("Sensor", SENSOR_FMU), ("Controller", CONTROLLER_FMU),
     ("Plant", PLANT_FMU),
 )
+
+#: Each component's parameter-value file inside the archive, bound on that component.
+SSVS: Mapping[str, str] = {name: f"resources/{name}.ssv" for name, _ in COMPONENTS}
+
+#: The parts of the path OMSimulator's Python SSP layer maps a component to
+#: (``model.root.<Component>``, ``InstantiatedModel.__init__``): ``validatePath`` drops a part of a
+#: bound name equal to any of them, or to the component's name.
+OMS_PATH = ("model", "root")
 
 #: The parameters the .ssv binds, at the FMUs' start values: what selects the experiment (the
 #: scenario, its disturbance, the pose noise, the law) and what must agree between the FMUs (the
@@ -157,18 +191,42 @@ def _descriptions(fmu_dir: Path) -> dict[str, Any]:
 
 
 def check_names(component: str, variable: str) -> None:
-    """Refuse a bound name ``<component>.<variable>`` of which a part of ``variable`` equals a part
-    of the component's path (the system's name or the component's): OMSimulator's Python SSP
-    layer would drop that part (module docstring)."""
-    clash = set(variable.split(".")) & {LOOP, component}
+    """Refuse a bound name ``variable`` of ``component`` of which a part equals a part of the path
+    OMSimulator maps it under (``model.root.<component>``) or the system's name: OMSimulator's
+    Python SSP layer would drop that part (module docstring)."""
+    clash = set(variable.split(".")) & {LOOP, component, *OMS_PATH}
     if clash:
-        raise ValueError(f"the SSP would bind {component}.{variable}, whose part "
-                         f"{sorted(clash)[0]!r} repeats its path {LOOP}.{component}: OMSimulator "
+        raise ValueError(f"the SSP would bind {variable} on {component}, whose part "
+                         f"{sorted(clash)[0]!r} repeats its path "
+                         f"{'.'.join(OMS_PATH)}.{component} or {LOOP}: OMSimulator "
                          f"drops such parts (rename the component)")
 
 
-def system_structure(fmu_dir: Path) -> tuple[bytes, bytes]:
-    """(SystemStructure.ssd, QuadrotorLoop.ssv) of the FMUs in ``fmu_dir``."""
+def _parameter_set(component: str, model: str, variables: Mapping[str, Any],
+                   units: Mapping[str, Any]) -> bytes:
+    """The .ssv of ``component``: :data:`SSV_PARAMETERS` at the FMU's start values, bare names."""
+    ssv = ET.Element(_q("ssv:ParameterSet"), {"version": "1.0", "name": f"{component} parameters"})
+    params = _sub(ssv, "ssv:Parameters")
+    for var_name in SSV_PARAMETERS[component]:
+        v = variables.get(var_name)
+        if v is None or v.causality != "parameter":
+            raise ValueError(f"{model} has no parameter {var_name!r} (quadfmu.interop.ssp.SSV_PARAMETERS)")
+        if v.type not in CONNECTOR_TYPES:
+            raise ValueError(f"{model}.{var_name} is of type {v.type}")
+        check_names(component, var_name)
+        p = _sub(params, "ssv:Parameter", name=var_name)
+        attrs = {"value": _literal(v.type, v.start)}
+        if v.type == "Real" and v.unit:
+            attrs["unit"] = v.unit
+        _sub(p, f"ssv:{v.type}", **attrs)
+    ssv_units = {el.get("unit") for el in params.iter(_q("ssv:Real")) if el.get("unit")}
+    if ssv_units:
+        _units(_sub(ssv, "ssv:Units"), ssv_units, units)
+    return _xml(ssv)
+
+
+def system_structure(fmu_dir: Path) -> tuple[bytes, dict[str, bytes]]:
+    """(SystemStructure.ssd, {component: its .ssv}) of the FMUs in ``fmu_dir``."""
     mds = _descriptions(fmu_dir)
     variables = {model: {v.name: v for v in md.modelVariables} for model, md in mds.items()}
     wiring = links({model: list(vs.values()) for model, vs in variables.items()})
@@ -195,8 +253,6 @@ def system_structure(fmu_dir: Path) -> tuple[bytes, bytes]:
                                       "QuadrotorSensor <-> QuadrotorPlant"})
     system = _sub(root, "ssd:System", name=LOOP,
                   description="the paper scenario closed loop; connections as QuadrotorLoop.fmu")
-    bindings = _sub(system, "ssd:ParameterBindings")
-    _sub(bindings, "ssd:ParameterBinding", source=SSV)
     elements = _sub(system, "ssd:Elements")
     used_units: set[str] = set()
     for name, model in COMPONENTS:
@@ -213,6 +269,9 @@ def system_structure(fmu_dir: Path) -> tuple[bytes, bytes]:
                 attrs["unit"] = v.unit
                 used_units.add(v.unit)
             _sub(conn, f"ssc:{v.type}", **attrs)
+        # after the connectors (the XSD's order: Connectors, ElementGeometry, ParameterBindings)
+        bindings = _sub(comp, "ssd:ParameterBindings")
+        _sub(bindings, "ssd:ParameterBinding", source=SSVS[name])
     connections = _sub(system, "ssd:Connections")
     for src, out, dst, inp in wiring:
         _sub(connections, "ssd:Connection", startElement=name_of[src], startConnector=out,
@@ -221,33 +280,16 @@ def system_structure(fmu_dir: Path) -> tuple[bytes, bytes]:
         _units(_sub(root, "ssd:Units"), used_units, units)
     _sub(root, "ssd:DefaultExperiment", startTime=repr(START_TIME), stopTime=repr(STOP_TIME))
 
-    ssv = ET.Element(_q("ssv:ParameterSet"), {"version": "1.0", "name": f"{LOOP} parameters"})
-    params = _sub(ssv, "ssv:Parameters")
-    for name, model in COMPONENTS:
-        for var_name in SSV_PARAMETERS[name]:
-            v = variables[model].get(var_name)
-            if v is None or v.causality != "parameter":
-                raise ValueError(f"{model} has no parameter {var_name!r} (quadfmu.interop.ssp.SSV_PARAMETERS)")
-            if v.type not in CONNECTOR_TYPES:
-                raise ValueError(f"{model}.{var_name} is of type {v.type}")
-            check_names(name, var_name)
-            p = _sub(params, "ssv:Parameter", name=f"{name}.{var_name}")
-            attrs = {"value": _literal(v.type, v.start)}
-            if v.type == "Real" and v.unit:
-                attrs["unit"] = v.unit
-            _sub(p, f"ssv:{v.type}", **attrs)
-    ssv_units = {el.get("unit") for el in params.iter(_q("ssv:Real")) if el.get("unit")}
-    if ssv_units:
-        _units(_sub(ssv, "ssv:Units"), ssv_units, units)
-    return _xml(root), _xml(ssv)
+    ssvs = {name: _parameter_set(name, model, variables[model], units) for name, model in COMPONENTS}
+    return _xml(root), ssvs
 
 
 def build_ssp(fmu_dir: Path | None = None, out: Path | None = None) -> Path:
     """Write ``QuadrotorLoop.ssp`` (default ``<fmu_dir>/QuadrotorLoop.ssp``); return its path."""
     fmu_dir = Path(fmu_dir or default_fmu_dir())
     out = Path(out or fmu_dir / f"{LOOP}.ssp")
-    ssd, ssv = system_structure(fmu_dir)
-    files = [(SSD, ssd), (SSV, ssv)]
+    ssd, ssvs = system_structure(fmu_dir)
+    files = [(SSD, ssd)] + [(SSVS[name], ssvs[name]) for name, _ in COMPONENTS]
     files += [(f"resources/{model}.fmu", (fmu_dir / f"{model}.fmu").read_bytes()) for _, model in COMPONENTS]
     buffer = io.BytesIO()
     with zipfile.ZipFile(buffer, "w") as z:
@@ -285,23 +327,41 @@ def validate(path: Path | str) -> None:
 
 
 def bound_parameters(path: Path | str):
-    """The .ssd's system-level parameter sets merged into one fmpy ParameterSet, values as numbers.
+    """The .ssd's parameter bindings as one fmpy ParameterSet for ``simulate_ssp``, values as numbers.
 
+    fmpy applies a parameter named ``<component>.<variable>`` to that component
+    (``fmpy.ssp.simulation.set_parameters``), so a component's binding contributes its names
+    prefixed by the component's name (and by the binding's ``prefix`` attribute, SSP 1.0's
+    prepended prefix, if any); a system-level binding, if there were one, its names as they are,
+    after the components' so that it takes precedence (SSP 1.0: "bindings at a system level take
+    precedence over bindings at a sub-system or component level"; fmpy sets them in order).
     fmpy's ``set_value`` converts with ``float(value)`` / ``int(value)`` / ``value != 0.0``, so a
     Boolean must arrive as 1.0 or 0.0 (the .ssv's literal ``"false"`` would be set as true).
+    Parameter mappings and nested systems, which this archive has none of, are refused.
     """
-    from fmpy.ssp.ssd import ParameterSet, read_ssd
+    from fmpy.ssp.ssd import Component, ParameterSet, read_ssd
 
     ssd = read_ssd(str(path))
     merged = ParameterSet(name=f"{LOOP} bound parameters")
-    for binding in ssd.system.parameterBindings:
-        for parameter_set in binding.parameterValues:
-            for p in parameter_set.parameters:
-                if p.type == "Boolean":
-                    p.value = 1.0 if str(p.value).lower() in ("true", "1") else 0.0
-                elif p.type not in CONNECTOR_TYPES:
-                    raise ValueError(f"parameter {p.name} of type {p.type} is not supported here")
-                merged.parameters.append(p)
+
+    def add(owner: str, scope: str, bindings) -> None:
+        for binding in bindings:
+            if binding.parameterMapping:
+                raise ValueError(f"{owner}: parameter mappings are not supported here")
+            for parameter_set in binding.parameterValues:
+                for p in parameter_set.parameters:
+                    if p.type == "Boolean":
+                        p.value = 1.0 if str(p.value).lower() in ("true", "1") else 0.0
+                    elif p.type not in CONNECTOR_TYPES:
+                        raise ValueError(f"parameter {p.name} of type {p.type} is not supported here")
+                    p.name = scope + (binding.prefix or "") + p.name
+                    merged.parameters.append(p)
+
+    for element in ssd.system.elements:
+        if not isinstance(element, Component):
+            raise ValueError(f"{element.name}: only FMU components are supported here")
+        add(element.name, f"{element.name}.", element.parameterBindings)
+    add(ssd.system.name, "", ssd.system.parameterBindings)
     return merged
 
 
