@@ -21,7 +21,8 @@ Parameterization") of
 Why one binding per component with bare names (SSP 1.0's form for an FMU component: "the names
 provided in the parameter source must match the names of the FMU variables", the XSD's
 ``ParameterBinding`` documentation), read in OpenModelica/OMSimulator 2940ef1 (v3.0.0-167, the
-source of the 3.0.0.post* PyPI releases) and b3cd458:
+newest master stored for this reading; PyPI's newest OMSimulator, 3.0.0.post198, may be a few
+dozen commits later and was not read) and b3cd458 (v3.0.0-111):
 
 * OMSimulator 3.0's Python SSP layer (``OMSimulator.SSP(path).instantiate()``) reads a
   component's bindings in ``OMSimulatorPython/utils.py`` ``parseElements`` →
@@ -32,8 +33,8 @@ source of the 3.0.0.post* PyPI releases) and b3cd458:
   system-level binding with ``<component>.<variable>`` names too (``setStartValuesFromSSV`` of the
   system, ``map_cref``), but both paths end in ``validatePath``, which drops every part of the name
   that also occurs in the mapped path ``model.root.<Component>`` (:func:`check_names`), and since
-  2940ef1's parent (#1629) a name that does not resolve is set silently to nothing (``_setReal``
-  no longer raises). It ignores the binding's ``prefix`` attribute.
+  5847ede (#1629) a value whose name does not resolve is dropped silently (``_setReal`` no
+  longer raises). It ignores the binding's ``prefix`` attribute.
 * Its C++ importer (``oms_importFile``) reads a component's bindings in
   ``ComponentFMUCS::NewComponent`` (``Values::importFromSnapshot``: a ``source`` .ssv or inline
   ``ssd:ParameterValues``, optionally with an ``ssd:ParameterMapping``) and applies them in
@@ -55,7 +56,7 @@ The archive is deterministic: fixed entry order and time stamps, no generation d
 
 fmpy's SSP master (``fmpy.ssp.simulation.simulate_ssp``, fmpy 0.3.32, read from its source)
   * validates the .ssd against the SSP 1.0 schema it ships (so does :func:`validate`, with the
-    same XSDs, for the .ssd and the .ssv);
+    same XSDs, for the .ssd and every .ssv);
   * sets every connector's value to 0.0, instantiates each FMU and applies the ``parameter_set``
     argument only, by name ``<component>.<variable>`` (``set_parameters``) — it reads the .ssd's
     parameter bindings, the components' as well as the system's (``fmpy.ssp.ssd._handle_element``,
