@@ -410,3 +410,55 @@ fn fmi3_model_exchange_equals_fmi2() {
         fmi3FreeInstance(c);
     }
 }
+
+/// Fuzzer finding 8: an FMU state deserialized from a forged buffer (the checksum recomputed)
+/// put NaN into a state, and `fmi2GetContinuousStates` handed it out with `fmi2OK`. The states
+/// are now checked like every value read: `fmi2Error`, naming the state.
+#[test]
+fn a_forged_fmu_state_with_a_nan_state_is_not_handed_out() {
+    use quadrotor_fmu::fmi::model::schema_hash;
+    use quadrotor_fmu::fmi::serial;
+    let f = me_plant();
+    to_continuous_time(&f, &[]);
+    let mut s: fmi2FMUstate = std::ptr::null_mut();
+    let mut size = 0usize;
+    unsafe {
+        assert_eq!(fmi2GetFMUstate(f.c, &mut s), OK);
+        assert_eq!(fmi2SerializedFMUstateSize(f.c, s, &mut size), OK);
+    }
+    let mut bytes = vec![0u8; size];
+    unsafe {
+        assert_eq!(
+            fmi2SerializeFMUstate(f.c, s, bytes.as_mut_ptr().cast(), size),
+            OK
+        );
+        assert_eq!(fmi2FreeFMUstate(f.c, &mut s), OK);
+    }
+    let hash = schema_hash::<Plant>();
+    let mut payload = serial::decode(Plant::GUID, hash, &bytes).unwrap().to_vec();
+    // The hover speed is in the state (rotor_1 … rotor_4), then in the four rotor commands: the
+    // fourth occurrence is rotor_4.
+    let hover = states(&f)[15].to_le_bytes();
+    let at: Vec<usize> = (0..payload.len() - 7)
+        .filter(|&i| payload[i..i + 8] == hover)
+        .collect();
+    assert!(at.len() >= 4, "{at:?}");
+    payload[at[3]..at[3] + 8].copy_from_slice(&f64::NAN.to_le_bytes());
+    let forged = serial::encode(Plant::GUID, hash, &payload);
+    unsafe {
+        assert_eq!(
+            fmi2DeSerializeFMUstate(f.c, forged.as_ptr().cast(), forged.len(), &mut s),
+            OK
+        );
+        assert_eq!(fmi2SetFMUstate(f.c, s), OK);
+        assert_eq!(fmi2FreeFMUstate(f.c, &mut s), OK);
+    }
+    let mut x = [0.0; N];
+    unsafe {
+        assert_eq!(fmi2GetContinuousStates(f.c, x.as_mut_ptr(), N), ERROR);
+    }
+    assert!(f
+        .logs()
+        .iter()
+        .any(|r| r.message.contains("state rotor_4 = NaN is not finite")));
+}

@@ -768,7 +768,20 @@ impl<M: Model> Slave for ModelSlave<M> {
             return s;
         }
         self.model.continuous_states(x);
-        Status::Ok
+        // Never hand out a non-finite value, as `get`: a restored FMU state (one deserialized
+        // from a forged buffer) can hold NaN anywhere (fuzzer finding 8).
+        match x.iter().position(|v| !v.is_finite()) {
+            None => Status::Ok,
+            Some(i) => ctx.report(
+                Self::failure_status(ctx),
+                format_args!(
+                    "state {} = {} is not finite{}",
+                    M::CONTINUOUS_STATES[i].state,
+                    x[i],
+                    Self::still_in(ctx)
+                ),
+            ),
+        }
     }
 
     fn set_continuous_states(&mut self, ctx: &mut Ctx, x: &[f64]) -> Status {
