@@ -275,6 +275,20 @@ const PLANT_SAMPLING: &str = concat!(
     "communication step is accepted; the tunable parameters act from the next step.</p>"
 );
 
+const PLANT_MODEL_EXCHANGE: &str = concat!(
+    "<p>The same FMU is a Model Exchange FMU too, so a tool can integrate the rigid body with its ",
+    "own solver. Its 16 continuous states are the outputs <code class=\"var\">x</code> … ",
+    "<code class=\"var\">psi_dot</code> and <code class=\"var\">rotor_1</code> … ",
+    "<code class=\"var\">rotor_4</code>, in the table's order, their derivatives the locals ",
+    "<code class=\"var\">der(x)</code> … <code class=\"var\">der(rotor_4)</code>. The rotor speeds ",
+    "move only with the motor lag (<code class=\"var\">input_mode</code> 2, ",
+    "<code class=\"var\">motor_tau</code> &gt; 0); otherwise their derivatives are 0. Nominal ",
+    "values: 1, and the default vehicle's hover speed for the rotors. No event indicators and ",
+    "nothing discrete; tunable parameters may be set in Event Mode. The derivatives are those the ",
+    "co-simulation step integrates: classical RK4 on them reproduces <code>fmi2DoStep</code> bit ",
+    "for bit.</p>"
+);
+
 const SCENARIO_ABOUT: &str = concat!(
     "<p>The scenarios' reference and disturbance profiles, and online metrics, so a closed loop ",
     "runs in any FMI tool with no script. <code class=\"var\">scenario</code>: 1 paper (helix ",
@@ -417,6 +431,11 @@ pub const PLANT: Documentation = Documentation {
             id: "sampling",
             title: "Sampling",
             body: PLANT_SAMPLING,
+        },
+        DocSection {
+            id: "model-exchange",
+            title: "Model Exchange",
+            body: PLANT_MODEL_EXCHANGE,
         },
         status!(),
     ],
