@@ -203,13 +203,14 @@ memcheck: fmu
 	  modelDescription/QuadrotorSensor.xml
 	# The FMI 3.0 API's in-process tests (crates/fmi23-export/tests/fmi3_api.rs) and the Model
 	# Exchange ones of both APIs (tests/model_exchange.rs) under memcheck too, valgrind as cargo's
-	# runner (the test harness's own thread leaves one "possibly lost" block).
+	# runner (the test harness's own thread leaves one "possibly lost" block). --all-features, as
+	# rust-test builds them, so nothing is compiled twice.
 	CARGO_TARGET_X86_64_UNKNOWN_LINUX_GNU_RUNNER="valgrind --error-exitcode=99 --leak-check=full \
 	  --errors-for-leak-kinds=definite,indirect" \
-	  cargo test -p fmi23-export --features tools,test-models --test fmi3_api -- --test-threads=1
+	  cargo test -p fmi23-export --all-features --test fmi3_api -- --test-threads=1
 	CARGO_TARGET_X86_64_UNKNOWN_LINUX_GNU_RUNNER="valgrind --error-exitcode=99 --leak-check=full \
 	  --errors-for-leak-kinds=definite,indirect" \
-	  cargo test --features tools,test-models --test model_exchange -- --test-threads=1
+	  cargo test --all-features --test model_exchange -- --test-threads=1
 
 # The book's "The win64 binary" (docs/book/src/win64.md): the packaged win64 DLLs (controller,
 # plant) driven by the C host tests/native/fmu_smoke.c under Wine, headless (prefix in
