@@ -207,10 +207,10 @@ memcheck: fmu
 	# rust-test builds them, so nothing is compiled twice.
 	CARGO_TARGET_X86_64_UNKNOWN_LINUX_GNU_RUNNER="valgrind --error-exitcode=99 --leak-check=full \
 	  --errors-for-leak-kinds=definite,indirect" \
-	  cargo test -p fmi23-export --all-features --test fmi3_api -- --test-threads=1
+	  cargo test --workspace --all-features --test fmi3_api -- --test-threads=1
 	CARGO_TARGET_X86_64_UNKNOWN_LINUX_GNU_RUNNER="valgrind --error-exitcode=99 --leak-check=full \
 	  --errors-for-leak-kinds=definite,indirect" \
-	  cargo test --all-features --test model_exchange -- --test-threads=1
+	  cargo test --workspace --all-features --test model_exchange -- --test-threads=1
 
 # The book's "The win64 binary" (docs/book/src/win64.md): the packaged win64 DLLs (controller,
 # plant) driven by the C host tests/native/fmu_smoke.c under Wine, headless (prefix in
