@@ -305,18 +305,37 @@ fn initialized<M: Model>(mut m: M) -> Option<M> {
 
 type Deps = BTreeMap<&'static str, BTreeSet<&'static str>>;
 
-/// (declared, observed) `<InitialUnknowns>` dependencies of `M`.
+/// (declared, observed) `<InitialUnknowns>` dependencies of `M`'s outputs and calculated
+/// parameters.
 fn observe_initial_unknowns<M: Model>(trials: usize, seed: u64) -> (Deps, Deps) {
-    let vars = M::variables();
-    let declared = declared::<M>(
+    observe_initial_unknowns_of::<M>(
         |v| {
             matches!(
                 v.causality,
                 Causality::Output | Causality::CalculatedParameter
             )
         },
-        |d| d.init,
-    );
+        trials,
+        MAX_TRIALS,
+        seed,
+    )
+}
+
+/// Whether `v` is the derivative of one of `M`'s continuous states.
+fn is_derivative<M: Model>(v: &Variable<M>) -> bool {
+    M::CONTINUOUS_STATES.iter().any(|s| s.derivative == v.name)
+}
+
+/// (declared, observed) `<InitialUnknowns>` dependencies of the unknowns `unknown` picks, in
+/// `trials` trials and then, while a declared dependency is unseen, up to `max_trials`.
+fn observe_initial_unknowns_of<M: Model>(
+    unknown: fn(&Variable<M>) -> bool,
+    trials: usize,
+    max_trials: usize,
+    seed: u64,
+) -> (Deps, Deps) {
+    let vars = M::variables();
+    let declared = declared::<M>(unknown, |d| d.init);
     let unknowns: Vec<&'static str> = declared.keys().copied().collect();
     let knowns: Vec<&'static Variable<M>> = vars
         .iter()
@@ -328,7 +347,7 @@ fn observe_initial_unknowns<M: Model>(trials: usize, seed: u64) -> (Deps, Deps) 
     let mut done = 0;
     loop {
         let targets = unseen(&declared, &observed);
-        if done >= MAX_TRIALS || (done >= trials && targets.is_empty()) {
+        if done >= max_trials || (done >= trials && targets.is_empty()) {
             break;
         }
         let Some(mut base) = random_model::<M>(&mut rng, &sets) else {
@@ -427,6 +446,66 @@ fn observe_outputs<M: Model>(trials: usize, seed: u64) -> (Deps, Deps) {
     (declared, observed)
 }
 
+/// (declared, observed) `<Derivatives>` dependencies of `M` (Model Exchange): over random valid
+/// parameters, inputs and states, changing one input or one state changes a derivative only if
+/// it declares it, and every declared one is seen to.
+fn observe_derivatives<M: Model>(trials: usize, seed: u64) -> (Deps, Deps) {
+    let states = M::CONTINUOUS_STATES;
+    let declared = declared::<M>(is_derivative::<M>, |d| d.step);
+    let derivatives: Vec<&'static str> = states.iter().map(|s| s.derivative).collect();
+    let inputs: Vec<&'static Variable<M>> = M::variables()
+        .iter()
+        .filter(|v| v.causality == Causality::Input)
+        .collect();
+    let sets = exponent_sets();
+    let mut rng = Rng(seed);
+    let mut observed = BTreeMap::new();
+    let mut done = 0;
+    loop {
+        let targets = unseen(&declared, &observed);
+        if done >= MAX_TRIALS || (done >= trials && targets.is_empty()) {
+            break;
+        }
+        let Some(mut base) = random_model::<M>(&mut rng, &sets) else {
+            continue;
+        };
+        // Inputs over a wider range than the output checks draw (up to 1e3: rotor-speed
+        // commands between the rotor limits, not only clamped at the lower one).
+        for k in &inputs {
+            if let Value::Real(_) = get(k, &base) {
+                let v = rng.uniform(-1.0, 1.0) * 10f64.powf(rng.uniform(-2.0, 3.0));
+                set(k, &mut base, Value::Real(v));
+            }
+        }
+        let mut x = vec![0.0; states.len()];
+        base.continuous_states(&mut x);
+        for xi in x.iter_mut() {
+            *xi += rng.uniform(-1.0, 1.0) * (xi.abs() * 0.2 + 0.5);
+        }
+        base.set_continuous_states(&x);
+        for k in &inputs {
+            if done >= trials && !targets.contains(k.name) {
+                continue;
+            }
+            if let Some(p) = perturb(&base, k, &mut rng) {
+                record(&base, &p, &derivatives, k.name, &mut observed);
+            }
+        }
+        for (i, s) in states.iter().enumerate() {
+            if done >= trials && !targets.contains(s.state) {
+                continue;
+            }
+            let mut y = x.clone();
+            y[i] += (y[i].abs() * 0.1 + 0.1) * rng.uniform(0.5, 1.0);
+            let mut p = base.clone();
+            p.set_continuous_states(&y);
+            record(&base, &p, &derivatives, s.state, &mut observed);
+        }
+        done += 1;
+    }
+    (declared, observed)
+}
+
 fn check_outputs<M: Model>(trials: usize, seed: u64) {
     let (declared, observed) = observe_outputs::<M>(trials, seed);
     compare(M::MODEL_IDENTIFIER, "Outputs", &declared, &observed);
@@ -442,6 +521,26 @@ fn controller_dependencies_are_exact() {
 fn plant_dependencies_are_exact() {
     check_outputs::<Plant>(100, 3);
     check_initial_unknowns::<Plant>(300, 4);
+}
+
+/// The plant's `<Derivatives>` (Model Exchange) are exact; its derivatives' `<InitialUnknowns>`
+/// are declared as a superset (every parameter the equation or the initial rotor speed reads),
+/// so there only soundness is checked: nothing undeclared moves a derivative.
+#[test]
+fn plant_derivative_dependencies_are_exact_and_their_initial_ones_sound() {
+    let (declared, observed) = observe_derivatives::<Plant>(100, 15);
+    assert_eq!(declared.len(), 16);
+    compare("QuadrotorPlant", "Derivatives", &declared, &observed);
+    let (declared, observed) =
+        observe_initial_unknowns_of::<Plant>(is_derivative::<Plant>, 100, 100, 16);
+    for (u, o) in &observed {
+        let undeclared: Vec<_> = o.difference(&declared[u]).collect();
+        assert!(
+            undeclared.is_empty(),
+            "{u} depends on undeclared {undeclared:?} in Initialization Mode"
+        );
+    }
+    assert_eq!(observed.len(), 16, "every derivative moved in some trial");
 }
 
 #[test]
