@@ -1,12 +1,14 @@
-//! Export any Rust model as an FMI 2.0 co-simulation FMU.
+//! Export any Rust model as an FMI 2.0 and FMI 3.0 FMU: co-simulation, and Model Exchange for a
+//! model that declares continuous states.
 //!
 //! A model is a type implementing [`model::Model`]: its variables, declared once in a table
 //! ([`table::Table`]) with their causality, variability, unit, description, dependencies and
 //! accessors; three hooks (`apply_parameters`, `update_outputs`, `do_step`); serde for the FMU
-//! state. From that the crate provides
-//! - the FMI 2.0 C API ([`export_fmus!`] in the crate built as the `cdylib`): every entry point
-//!   checks the instance pointer and the state machine of the standard, catches panics and logs
-//!   through the master's logger ([`exports`], [`state`], [`log`]);
+//! state; for Model Exchange, its continuous states (`Model::CONTINUOUS_STATES`) and their
+//! derivatives. From that the crate provides
+//! - the FMI 2.0 and FMI 3.0 C APIs ([`export_fmus!`] in the crate built as the `cdylib`): every
+//!   entry point checks the instance pointer and the state machine of the standard, catches
+//!   panics and logs through the master's logger ([`exports`], [`exports3`], [`state`], [`log`]);
 //! - FMU state get/set/serialize ([`serial`]);
 //! - with feature `tools`: `modelDescription.xml` with an exact `<ModelStructure>` ([`xml`];
 //!   the FMI 3.0 one from the same table, [`xml3`]),

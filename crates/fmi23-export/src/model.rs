@@ -1,4 +1,4 @@
-//! The contract between the FMI 2.0 glue and a model.
+//! The contract between the glue (FMI 2.0 and 3.0) and a model.
 //!
 //! A model is a plain Rust value holding *all* of its state (so `fmi2GetFMUstate` is a clone and
 //! serialization is serde). It declares every FMI variable exactly once, in the table returned by

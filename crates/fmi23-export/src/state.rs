@@ -1,5 +1,6 @@
-//! The FMI 2.0.4 co-simulation state machine: states, status, and which function may be called
-//! in which state (the table of section 4.2.4 of the standard).
+//! The FMI 2.0.4 state machines, co-simulation and Model Exchange, on one set of states: status,
+//! and which function may be called in which state (the tables of sections 4.2.4 and 3.2.3 of
+//! the standard); FMI 3.0's on the same states ([`fmi3`]).
 
 use serde::{Deserialize, Serialize};
 
