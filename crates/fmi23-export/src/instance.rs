@@ -123,10 +123,11 @@ struct RealSlot<M: 'static> {
     /// The setter of a Real input: settable in every state, never validated.
     input: Option<fn(&mut M, f64)>,
     /// The input is among the declared dependencies (at communication points or in
-    /// Initialization Mode) of some output or calculated parameter, or the model has a local
-    /// variable (which declares none): setting it makes the outputs stale. An input nothing
-    /// depends on (the scenario's and the plant's: no direct feedthrough) leaves them as they
-    /// are, so they are not recomputed before the next `fmi2Get*` or step.
+    /// Initialization Mode) of some output, calculated parameter or state derivative, or the
+    /// model has a local variable: setting it makes the outputs stale. An input nothing depends
+    /// on (the scenario's: no direct feedthrough) leaves them as they are, so they are not
+    /// recomputed before the next `fmi2Get*` or step. (The plant's inputs feed its derivatives,
+    /// so they count, though its `update_outputs` does nothing.)
     feeds: bool,
 }
 
