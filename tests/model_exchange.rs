@@ -462,3 +462,26 @@ fn a_forged_fmu_state_with_a_nan_state_is_not_handed_out() {
         .iter()
         .any(|r| r.message.contains("state rotor_4 = NaN is not finite")));
 }
+
+/// Restoring from `error` brings back the lifecycle state the FMU state was taken in, unless an
+/// instance of the other interface could not be in it: a co-simulation state (`stepComplete`)
+/// set into a Model Exchange instance in `error` is refused, and the instance stays in `error`.
+#[test]
+fn a_co_simulation_state_cannot_revive_a_model_exchange_instance() {
+    let cs = Fmu::initialized::<Plant>();
+    let mut s: fmi2FMUstate = std::ptr::null_mut();
+    unsafe {
+        assert_eq!(fmi2GetFMUstate(cs.c, &mut s), OK);
+    }
+    let me = me_plant();
+    to_continuous_time(&me, &[]);
+    unsafe {
+        assert_eq!(fmi2DoStep(me.c, 0.0, 1e-3, fmi2True), ERROR, "now in error");
+        assert_eq!(fmi2SetFMUstate(me.c, s), ERROR);
+        assert_eq!(fmi2FreeFMUstate(cs.c, &mut s), OK);
+        assert_eq!(fmi2EnterEventMode(me.c), ERROR, "still in error");
+    }
+    assert!(me.logs().iter().any(|r| r
+        .message
+        .contains("which an instance made for Model Exchange cannot enter")));
+}
