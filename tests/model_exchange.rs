@@ -485,3 +485,69 @@ fn a_co_simulation_state_cannot_revive_a_model_exchange_instance() {
         .message
         .contains("which an instance made for Model Exchange cannot enter")));
 }
+
+/// A call with a NULL out-argument writes none of the others: `fmi2CompletedIntegratorStep`
+/// and its `fmi3` namesake, and `fmi3UpdateDiscreteStates`, refuse naming the NULL one and
+/// leave every other out-argument as the master left it.
+#[test]
+fn a_null_out_argument_leaves_the_others_unwritten() {
+    use quadrotor_fmu::c_api3::*;
+    use quadrotor_fmu::fmi::types3::fmi3Status;
+    let null2 = std::ptr::null_mut::<fmi2Boolean>();
+    let f = me_plant();
+    to_continuous_time(&f, &[]);
+    let mut enter: fmi2Boolean = 7;
+    unsafe {
+        assert_eq!(
+            fmi2CompletedIntegratorStep(f.c, fmi2True, &mut enter, null2),
+            ERROR
+        );
+    }
+    assert_eq!(enter, 7, "enterEventMode written though the call failed");
+    assert!(f
+        .logs()
+        .iter()
+        .any(|r| r.message.contains("argument terminateSimulation is NULL")));
+
+    let token = std::ffi::CString::new(Plant::GUID).unwrap();
+    let me3 = || unsafe {
+        let c = fmi3InstantiateModelExchange(
+            c"me3".as_ptr(),
+            token.as_ptr(),
+            std::ptr::null(),
+            0,
+            0,
+            std::ptr::null_mut(),
+            None,
+        );
+        assert!(!c.is_null());
+        assert_eq!(
+            fmi3EnterInitializationMode(c, 0, 0.0, 0.0, 0, 0.0),
+            fmi3Status::fmi3OK
+        );
+        assert_eq!(fmi3ExitInitializationMode(c), fmi3Status::fmi3OK);
+        c
+    };
+    let c = me3();
+    let mut flags = [true; 5];
+    unsafe {
+        let [a, b, d, e, g] = &mut flags;
+        assert_eq!(
+            fmi3UpdateDiscreteStates(c, a, b, d, e, g, std::ptr::null_mut()),
+            fmi3Status::fmi3Error
+        );
+        fmi3FreeInstance(c);
+    }
+    assert_eq!(flags, [true; 5], "flags written though the call failed");
+    let c = me3();
+    let mut stop = true;
+    unsafe {
+        assert_eq!(fmi3EnterContinuousTimeMode(c), fmi3Status::fmi3OK);
+        assert_eq!(
+            fmi3CompletedIntegratorStep(c, 1, std::ptr::null_mut(), &mut stop),
+            fmi3Status::fmi3Error
+        );
+        fmi3FreeInstance(c);
+    }
+    assert!(stop, "terminateSimulation written though the call failed");
+}

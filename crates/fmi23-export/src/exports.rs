@@ -409,6 +409,15 @@ impl Instance {
         }
     }
 
+    /// `fmi2Error` naming the first NULL among a call's out-arguments (`(is NULL, name)`), before
+    /// any of them is written: a call that fails writes none of its out-arguments.
+    pub(crate) fn refuse_null_outs(&self, outs: &[(bool, &str)]) -> Status {
+        match outs.iter().find(|(null, _)| *null) {
+            Some((_, what)) => null_arg(&self.ctx, what),
+            None => Status::Ok,
+        }
+    }
+
     /// Write `v` to `p` (an FMI out-argument), or report NULL.
     ///
     /// # Safety
@@ -1220,8 +1229,16 @@ pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
     // SAFETY: the master's FMI obligations on `c` and the two out-arguments.
     unsafe {
         guard(c, &st::COMPLETED_INTEGRATOR_STEP, |i| {
-            i.write_out(enterEventMode, fmi2False, "enterEventMode")
-                .max(i.write_out(terminateSimulation, fmi2False, "terminateSimulation"))
+            let outs = [
+                (enterEventMode.is_null(), "enterEventMode"),
+                (terminateSimulation.is_null(), "terminateSimulation"),
+            ];
+            match i.refuse_null_outs(&outs) {
+                Status::Ok => i
+                    .write_out(enterEventMode, fmi2False, "enterEventMode")
+                    .max(i.write_out(terminateSimulation, fmi2False, "terminateSimulation")),
+                refused => refused,
+            }
         })
     }
 }

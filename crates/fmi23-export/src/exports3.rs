@@ -826,7 +826,12 @@ pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
                 ),
                 (nextEventTimeDefined, "nextEventTimeDefined"),
             ];
-            let mut s = Status::Ok;
+            let [a, b, c, d, e] = flags.map(|(p, what)| (p.is_null(), what));
+            let outs = [a, b, c, d, e, (nextEventTime.is_null(), "nextEventTime")];
+            let mut s = i.refuse_null_outs(&outs);
+            if s != Status::Ok {
+                return s;
+            }
             for (p, what) in flags {
                 s = s.max(i.write_out(p, false, what));
             }
@@ -855,8 +860,16 @@ pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
     // SAFETY: the master's FMI obligations on `instance` and the two out-pointers.
     unsafe {
         g(instance, &st::COMPLETED_INTEGRATOR_STEP, |i| {
-            i.write_out(enterEventMode, false, "enterEventMode")
-                .max(i.write_out(terminateSimulation, false, "terminateSimulation"))
+            let outs = [
+                (enterEventMode.is_null(), "enterEventMode"),
+                (terminateSimulation.is_null(), "terminateSimulation"),
+            ];
+            match i.refuse_null_outs(&outs) {
+                Status::Ok => i
+                    .write_out(enterEventMode, false, "enterEventMode")
+                    .max(i.write_out(terminateSimulation, false, "terminateSimulation")),
+                refused => refused,
+            }
         })
     }
 }
