@@ -18,6 +18,11 @@
  * `fmu_smoke scenario <scenario library> <steps> <seed>` instead steps QuadrotorScenario alone on
  * its `random` scenario (6) with that seed and prints its reference outputs x_ref y_ref z_ref
  * psi_ref at every communication point as bits: the random draw compared bit for bit.
+ *
+ * `fmu_smoke fmi3 <controller lib> ...` runs the same, with the same arguments, through the FMI 3.0
+ * API of the libraries (fmi3InstantiateCoSimulation, fmi3Get/SetFloat64, fmi3SetInt32, fmi3DoStep;
+ * the value references are FMI 2.0's, docs/interface.md) and its non-variadic logger: its trace
+ * is the FMI 2.0 one bit for bit (tests/native/aarch64-compare.sh compares them).
  */
 #include <inttypes.h>
 #include <stdarg.h>
@@ -56,6 +61,15 @@ typedef fmi2Status (*RealIO)(fmi2Component, const fmi2ValueReference *, size_t, 
 typedef fmi2Status (*DoStep)(fmi2Component, double, double, int);
 typedef fmi2Status (*IntIn)(fmi2Component, const fmi2ValueReference *, size_t, const int *);
 
+/* FMI 3.0 (fmi3FunctionTypes.h): the same status codes, instances, value references. */
+typedef void (*fmi3LogMessage)(void *, fmi2Status, const char *, const char *);
+typedef void *(*Instantiate3)(const char *, const char *, const char *, int, int, int, int,
+                              const fmi2ValueReference *, size_t, void *, fmi3LogMessage, void *);
+typedef fmi2Status (*Enter3)(void *, int, double, double, int, double);
+typedef fmi2Status (*Float64IO)(void *, const fmi2ValueReference *, size_t, double *, size_t);
+typedef fmi2Status (*Int32In)(void *, const fmi2ValueReference *, size_t, const int *, size_t);
+typedef fmi2Status (*DoStep3)(void *, double, double, int, int *, int *, int *, double *);
+
 static int messages = 0;
 static void logger(void *env, const char *inst, fmi2Status s, const char *cat, const char *fmt, ...) {
     va_list ap;
@@ -70,6 +84,7 @@ static void logger(void *env, const char *inst, fmi2Status s, const char *cat, c
 }
 
 struct Api {
+    int v3; /* the FMI 3.0 functions below, else the FMI 2.0 ones */
     Instantiate instantiate;
     Setup setup;
     Simple enter, exit, terminate;
@@ -77,13 +92,34 @@ struct Api {
     RealIO get, set;
     DoStep step;
     IntIn set_int;
+    Instantiate3 instantiate3;
+    Enter3 enter3;
+    Float64IO get3, set3;
+    Int32In set_int3;
+    DoStep3 step3;
 };
+
+static int use_fmi3 = 0; /* `fmu_smoke fmi3 ...` */
 
 static int load(const char *path, struct Api *a) {
     void *h = LOAD(path);
     if (!h) {
         fprintf(stderr, "cannot load %s\n", path);
         return 0;
+    }
+    a->v3 = use_fmi3;
+    if (a->v3) {
+        a->instantiate3 = (Instantiate3)SYM(h, "fmi3InstantiateCoSimulation");
+        a->enter3 = (Enter3)SYM(h, "fmi3EnterInitializationMode");
+        a->exit = (Simple)SYM(h, "fmi3ExitInitializationMode");
+        a->terminate = (Simple)SYM(h, "fmi3Terminate");
+        a->free_instance = (Free)SYM(h, "fmi3FreeInstance");
+        a->get3 = (Float64IO)SYM(h, "fmi3GetFloat64");
+        a->set3 = (Float64IO)SYM(h, "fmi3SetFloat64");
+        a->set_int3 = (Int32In)SYM(h, "fmi3SetInt32");
+        a->step3 = (DoStep3)SYM(h, "fmi3DoStep");
+        return a->instantiate3 && a->enter3 && a->exit && a->terminate && a->free_instance &&
+               a->get3 && a->set3 && a->set_int3 && a->step3;
     }
     a->instantiate = (Instantiate)SYM(h, "fmi2Instantiate");
     a->setup = (Setup)SYM(h, "fmi2SetupExperiment");
@@ -109,13 +145,48 @@ static int load(const char *path, struct Api *a) {
 
 static const fmi2CallbackFunctions callbacks = {logger, calloc, free, NULL, NULL};
 
+/* The FMI 3.0 logger, printing as the FMI 2.0 one does; the instance name is its environment. */
+static void logger3(void *env, fmi2Status s, const char *cat, const char *message) {
+    (void)cat;
+    fprintf(stderr, "[%s %d] %s\n", (const char *)env, s, message);
+    messages++;
+}
+
+/* The calls of the loop below, through whichever API `a` holds. */
+static fmi2Component api_instantiate(struct Api *a, const char *name, const char *guid) {
+    if (a->v3) return a->instantiate3(name, guid, NULL, 0, 1, 0, 0, NULL, 0, (void *)name, logger3, NULL);
+    return a->instantiate(name, 1 /* fmi2CoSimulation */, guid, NULL, &callbacks, 0, 1);
+}
+static fmi2Status api_initialise(struct Api *a, fmi2Component c) {
+    if (a->v3) return a->enter3(c, 0, 0.0, 0.0, 0, 0.0) ? 3 : a->exit(c);
+    return a->setup(c, 0, 0.0, 0.0, 0, 0.0) || a->enter(c) ? 3 : a->exit(c);
+}
+static fmi2Status api_get(struct Api *a, fmi2Component c, const fmi2ValueReference *vr, size_t n, double *v) {
+    return a->v3 ? a->get3(c, vr, n, v, n) : a->get(c, vr, n, v);
+}
+static fmi2Status api_set(struct Api *a, fmi2Component c, const fmi2ValueReference *vr, size_t n, const double *v) {
+    return a->v3 ? a->set3(c, vr, n, (double *)v, n) : a->set(c, vr, n, (double *)v);
+}
+static fmi2Status api_set_int(struct Api *a, fmi2Component c, const fmi2ValueReference *vr, const int *v) {
+    return a->v3 ? a->set_int3(c, vr, 1, v, 1) : a->set_int(c, vr, 1, v);
+}
+static fmi2Status api_step(struct Api *a, fmi2Component c, double t, double h) {
+    if (a->v3) {
+        int event = 0, stop = 0, early = 0;
+        double last = 0.0;
+        fmi2Status s = a->step3(c, t, h, 1, &event, &stop, &early, &last);
+        return s == 0 && (event || stop || early || last != t + h) ? 3 : s;
+    }
+    return a->step(c, t, h, 1);
+}
+
 /* law > 0: set the parameter with value reference 53 (the controller's `controller`) first. */
 static fmi2Component start(struct Api *a, const char *name, const char *guid, int law) {
     const fmi2ValueReference vr_law = 53;
-    fmi2Component c = a->instantiate(name, 1 /* fmi2CoSimulation */, guid, NULL, &callbacks, 0, 1);
+    fmi2Component c = api_instantiate(a, name, guid);
     if (!c) return NULL;
-    if (law > 0 && a->set_int(c, &vr_law, 1, &law)) return NULL;
-    if (a->setup(c, 0, 0.0, 0.0, 0, 0.0) || a->enter(c) || a->exit(c)) return NULL;
+    if (law > 0 && api_set_int(a, c, &vr_law, &law)) return NULL;
+    if (api_initialise(a, c)) return NULL;
     return c;
 }
 
@@ -130,11 +201,10 @@ static fmi2Component start_sensor(struct Api *a) {
         vr_sigma[i] = (fmi2ValueReference)(24 + i);
         sigma[i] = i < 6 ? 1e-3 : 1e-2;
     }
-    fmi2Component c = a->instantiate("sensor", 1, "{6e0c2a94-51d7-4b8e-93f2-7a1d4c5b8e06}", NULL,
-                                     &callbacks, 0, 1);
+    fmi2Component c = api_instantiate(a, "sensor", "{6e0c2a94-51d7-4b8e-93f2-7a1d4c5b8e06}");
     if (!c) return NULL;
-    if (a->set(c, vr_sigma, 12, sigma) || a->set_int(c, &vr_seed, 1, &seed)) return NULL;
-    if (a->setup(c, 0, 0.0, 0.0, 0, 0.0) || a->enter(c) || a->exit(c)) return NULL;
+    if (api_set(a, c, vr_sigma, 12, sigma) || api_set_int(a, c, &vr_seed, &seed)) return NULL;
+    if (api_initialise(a, c)) return NULL;
     return c;
 }
 
@@ -172,7 +242,13 @@ static int scenario_trace(const char *path, int steps, int seed) {
 
 int main(int argc, char **argv) {
     struct Api ca, pa, sa;
+    if (argc > 1 && strcmp(argv[1], "fmi3") == 0) {
+        use_fmi3 = 1;
+        argv++;
+        argc--;
+    }
     if (argc > 1 && strcmp(argv[1], "scenario") == 0) {
+        CHECK(!use_fmi3, "fmu_smoke fmi3 runs the closed loop only");
         CHECK(argc == 5, "usage: fmu_smoke scenario <scenario lib> <steps> <seed>");
         return scenario_trace(argv[2], atoi(argv[3]), atoi(argv[4]));
     }
@@ -186,7 +262,7 @@ int main(int argc, char **argv) {
     CHECK(load(argv[2], &pa), "load plant library");
     CHECK(!with_sensor || load(argv[6], &sa), "load sensor library");
     /* A wrong GUID gives NULL and a log line. */
-    CHECK(ca.instantiate("bad", 1, "{00000000-0000-0000-0000-000000000000}", NULL, &callbacks, 0, 1) == NULL,
+    CHECK(api_instantiate(&ca, "bad", "{00000000-0000-0000-0000-000000000000}") == NULL,
           "wrong GUID refused");
     CHECK(messages > 0, "wrong GUID logged");
     fmi2Component ctrl = start(&ca, "controller", "{8c4e1d2a-6b3f-4a5e-9c7d-1f2e3a4b5c6d}", law);
@@ -209,24 +285,24 @@ int main(int argc, char **argv) {
     for (int i = 0; i < 16; i++) c_in[i] = (fmi2ValueReference)i;
     for (int i = 0; i < 12; i++) p_y[i] = (fmi2ValueReference)(14 + i);
     double d[6] = {0.5, -0.5, -2.0, 0.2, 0.2, 0.2};
-    CHECK(pa.set(plant, p_d, 6, d) == 0, "set disturbances");
+    CHECK(api_set(&pa, plant, p_d, 6, d) == 0, "set disturbances");
 
     double in[16], u[4], y[12], m[12], ise[3] = {0.0, 0.0, 0.0};
     const double h = 1e-3;
     for (int k = 0; k < steps; k++) {
         double t = k * h;
-        CHECK(pa.get(plant, p_y, 12, y) == 0, "plant getReal");
+        CHECK(api_get(&pa, plant, p_y, 12, y) == 0, "plant getReal");
         in[0] = 1.0; in[1] = 0.5; in[2] = 2.0; in[3] = 1.0; /* step reference, psi 1 rad */
         if (with_sensor) {
-            CHECK(sa.set(sensor, s_in, 12, y) == 0, "sensor setReal");
-            CHECK(sa.get(sensor, s_out, 12, m) == 0, "sensor getReal");
+            CHECK(api_set(&sa, sensor, s_in, 12, y) == 0, "sensor setReal");
+            CHECK(api_get(&sa, sensor, s_out, 12, m) == 0, "sensor getReal");
             memcpy(in + 4, m, sizeof m);
         } else {
             memcpy(in + 4, y, sizeof y);
         }
-        CHECK(ca.set(ctrl, c_in, 16, in) == 0, "controller setReal");
-        CHECK(ca.get(ctrl, c_out, 4, u) == 0, "controller getReal");
-        CHECK(pa.set(plant, p_u, 4, u) == 0, "plant setReal");
+        CHECK(api_set(&ca, ctrl, c_in, 16, in) == 0, "controller setReal");
+        CHECK(api_get(&ca, ctrl, c_out, 4, u) == 0, "controller getReal");
+        CHECK(api_set(&pa, plant, p_u, 4, u) == 0, "plant setReal");
         for (int i = 0; i < 3; i++) ise[i] += (y[i] - in[i]) * (y[i] - in[i]) * h;
         if (trace) {
             printf("%d", k);
@@ -237,18 +313,18 @@ int main(int argc, char **argv) {
             }
             printf("\n");
         }
-        CHECK(pa.step(plant, t, h, 1) == 0, "plant doStep");
-        CHECK(ca.step(ctrl, t, h, 1) == 0, "controller doStep");
-        CHECK(!with_sensor || sa.step(sensor, t, h, 1) == 0, "sensor doStep");
+        CHECK(api_step(&pa, plant, t, h) == 0, "plant doStep");
+        CHECK(api_step(&ca, ctrl, t, h) == 0, "controller doStep");
+        CHECK(!with_sensor || api_step(&sa, sensor, t, h) == 0, "sensor doStep");
     }
-    CHECK(pa.get(plant, p_y, 12, y) == 0, "final plant getReal");
+    CHECK(api_get(&pa, plant, p_y, 12, y) == 0, "final plant getReal");
 
     /* A NaN input is discarded (2); an output cannot be set (3); a bad step is an error (3). */
     double nan = strtod("nan", NULL);
     fmi2ValueReference vr_x = 4, vr_thrust = 16;
-    CHECK(ca.set(ctrl, &vr_x, 1, &nan) == 2, "NaN input -> fmi2Discard");
-    CHECK(ca.set(ctrl, &vr_thrust, 1, u) == 3, "setting an output -> fmi2Error");
-    CHECK(pa.step(plant, 123.0, h, 1) == 3, "mismatched communication point -> fmi2Error");
+    CHECK(api_set(&ca, ctrl, &vr_x, 1, &nan) == 2, "NaN input -> fmi2Discard");
+    CHECK(api_set(&ca, ctrl, &vr_thrust, 1, u) == 3, "setting an output -> fmi2Error");
+    CHECK(api_step(&pa, plant, 123.0, h) == 3, "mismatched communication point -> fmi2Error");
 
     ca.terminate(ctrl);
     ca.free_instance(ctrl);

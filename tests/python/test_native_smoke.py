@@ -86,3 +86,23 @@ def test_c_host_traces_the_loop_with_the_sensor(libs):
     rate_sd = (sum(e[6] ** 2 for e in errors) / len(errors)) ** 0.5
     assert 0.8e-3 < pose_sd < 1.2e-3 and 0.8e-2 < rate_sd < 1.2e-2, (pose_sd, rate_sd)
     assert with_sensor.stdout != without.stdout
+
+
+def test_c_host_fmi3_mode_traces_the_fmi2_loop_bit_for_bit(libs):
+    """`fmu_smoke fmi3 ...` (the mode `make aarch64-test` runs on both platforms) drives the same
+    binaries through the FMI 3.0 API: the trace is the FMI 2.0 one to the last bit, every
+    message goes through the FMI 3.0 logger under FMI 3.0's function names, and the closing status
+    checks (NaN input discarded, an output refused, a wrong communication point) pass."""
+    out, paths = libs
+    exe = out / "fmu_smoke_fmi3"
+    subprocess.run(["gcc", "-O1", "-Wall", "-Wextra", "-Werror", "-o", str(exe), str(SRC), "-ldl"],
+                   check=True)
+    args = [str(paths["QuadrotorController"]), str(paths["QuadrotorPlant"]), "800", "1", "trace"]
+    v2 = subprocess.run([str(exe)] + args, capture_output=True, text=True, timeout=120)
+    v3 = subprocess.run([str(exe), "fmi3"] + args, capture_output=True, text=True, timeout=120)
+    assert v2.returncode == 0 and v3.returncode == 0, v3.stderr
+    assert sum(line[:1].isdigit() for line in v3.stdout.splitlines()) == 800
+    assert v3.stdout == v2.stdout
+    assert "fmi2" not in v3.stderr and "fmi3DoStep: currentCommunicationPoint" in v3.stderr, v3.stderr
+    assert v3.stderr.replace("fmi3SetFloat64", "fmi2SetReal").replace("fmi3", "fmi2") \
+        == v2.stderr.replace("fmi2Instantiate", "fmi2InstantiateCoSimulation")
