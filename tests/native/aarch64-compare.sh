@@ -80,36 +80,6 @@ TAG=aarch64-test OTHER="aarch64 under qemu-user"
 status=0
 compare_all || status=1
 
-# The FMI 3.0 API of the same binaries (the FMI 3.0 FMUs ship them as binaries/x86_64-linux and
-# binaries/aarch64-linux): the host's `fmi3` mode on each law's loop. Its trace must be the FMI 2.0
-# trace of linux64 above bit for bit on both platforms, and its logger messages the same on both.
-for law in $LAWS; do
-    r=$OUT/run/law$law
-    what="law $law, $STEPS steps, FMI 3.0 API"
-    set +e
-    "${LIMIT[@]}" "$OUT/bin/fmu_smoke" fmi3 "$SO_C" "$SO_P" "$STEPS" "$law" trace "$SO_S" \
-        >"$r.fmi3.linux.out" 2>"$r.fmi3.linux.err"
-    rc_linux=$?
-    "${QEMU[@]}" fmi3 "$ARM" "$ARM" "$STEPS" "$law" trace "$ARM" >"$r.fmi3.other.out" 2>"$r.fmi3.other.err"
-    rc_other=$?
-    set -e
-    if [ "$rc_linux" -ne 0 ] || [ "$rc_other" -ne 0 ]; then
-        echo "FAILED $what: exit $rc_linux (linux64), $rc_other (aarch64)"
-        tail -2 "$r.fmi3.linux.err" "$r.fmi3.other.err"; status=1; continue
-    fi
-    if ! cmp -s "$r.fmi3.linux.out" "$r.linux.out"; then
-        echo "FAILED $what: linux64's FMI 3.0 trace is not its FMI 2.0 trace (FMI 2.0 <, FMI 3.0 >):"
-        diff "$r.linux.out" "$r.fmi3.linux.out" | head -4 || true; status=1; continue
-    fi
-    if ! cmp -s "$r.fmi3.other.out" "$r.linux.out"; then
-        echo "FAILED $what: aarch64's FMI 3.0 trace is not linux64's (linux64 <, aarch64 >):"
-        diff "$r.linux.out" "$r.fmi3.other.out" | head -4 || true; status=1; continue
-    fi
-    if ! cmp -s "$r.fmi3.linux.err" "$r.fmi3.other.err"; then
-        echo "FAILED $what: the logger messages differ (linux64 <, aarch64 >):"
-        diff "$r.fmi3.linux.err" "$r.fmi3.other.err" | head -6 || true; status=1; continue
-    fi
-    echo "ok     $what: aarch64 = linux64 = the FMI 2.0 trace bit for bit" \
-         "($(wc -l <"$r.fmi3.linux.err") logger messages)"
-done
+other_loop3() { "${QEMU[@]}" fmi3 "$ARM" "$ARM" "$STEPS" "$1" trace "$ARM" >"$2" 2>"$3"; }
+compare_fmi3 || status=1
 exit "$status"

@@ -10,10 +10,13 @@
 #                                 other platform, stdout to OUT and stderr to ERR (as text with
 #                                 \n line ends); returns its exit status
 #   other_scenario SEED OUT ERR   fmu_smoke scenario <scenario> 40000 SEED, the same way
+#   other_loop3 LAW OUT ERR       the same loop through the FMI 3.0 API (fmu_smoke fmi3 ...)
 # then calls compare_all, which runs the closed loop for each law in LAWS (every step's command,
 # plant state and measured pose, every logger message, the exit status) and the random scenario
 # for each seed in SEEDS (40 s of its reference) on both, prints one line per comparison and
-# returns non-zero unless all agree.
+# returns non-zero unless all agree; then compare_fmi3, which runs each law's loop through the
+# FMI 3.0 API of the same binaries on both (the FMI 3.0 FMUs ship them) and fails unless both
+# print compare_all's linux64 FMI 2.0 trace bit for bit and the same logger messages.
 
 elapsed() { awk -v a="$1" -v b="$EPOCHREALTIME" -v d="$2" 'BEGIN { printf "%.*f", d, b - a }'; }
 
@@ -79,5 +82,41 @@ compare_all() {
         passed=$((passed + 1))
     done
     echo "$TAG: $passed passed, $failed failed"
+    [ "$failed" -eq 0 ]
+}
+
+compare_fmi3() {
+    local passed=0 failed=0 law r what rc_linux rc_other
+    for law in $LAWS; do
+        r=$OUT/run/law$law
+        what="law $law, $STEPS steps, FMI 3.0 API"
+        set +e
+        "${LIMIT[@]}" "$OUT/bin/fmu_smoke" fmi3 "$SO_C" "$SO_P" "$STEPS" "$law" trace "$SO_S" \
+            >"$r.fmi3.linux.out" 2>"$r.fmi3.linux.err"
+        rc_linux=$?
+        other_loop3 "$law" "$r.fmi3.other.out" "$r.fmi3.other.err"
+        rc_other=$?
+        set -e
+        if [ "$rc_linux" -ne 0 ] || [ "$rc_other" -ne 0 ]; then
+            echo "FAILED $what: exit $rc_linux (linux64), $rc_other ($OTHER)"
+            tail -2 "$r.fmi3.linux.err" "$r.fmi3.other.err"; failed=$((failed + 1)); continue
+        fi
+        if ! cmp -s "$r.fmi3.linux.out" "$r.linux.out"; then
+            echo "FAILED $what: linux64's FMI 3.0 trace is not its FMI 2.0 trace (FMI 2.0 <, FMI 3.0 >):"
+            diff "$r.linux.out" "$r.fmi3.linux.out" | head -4 || true; failed=$((failed + 1)); continue
+        fi
+        if ! cmp -s "$r.fmi3.other.out" "$r.linux.out"; then
+            echo "FAILED $what: the $OTHER FMI 3.0 trace is not linux64's (linux64 <, $OTHER >):"
+            diff "$r.linux.out" "$r.fmi3.other.out" | head -4 || true; failed=$((failed + 1)); continue
+        fi
+        if ! cmp -s "$r.fmi3.linux.err" "$r.fmi3.other.err"; then
+            echo "FAILED $what: the logger messages differ (linux64 <, $OTHER >):"
+            diff "$r.fmi3.linux.err" "$r.fmi3.other.err" | head -6 || true; failed=$((failed + 1)); continue
+        fi
+        echo "ok     $what: $OTHER = linux64 = the FMI 2.0 trace bit for bit" \
+             "($(wc -l <"$r.fmi3.linux.err") logger messages)"
+        passed=$((passed + 1))
+    done
+    echo "$TAG: FMI 3.0 API: $passed passed, $failed failed"
     [ "$failed" -eq 0 ]
 }

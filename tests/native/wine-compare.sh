@@ -8,7 +8,9 @@
 # target/wine/prefix) and natively, and fails unless every step's controller command, plant
 # state and measured pose (the sensor's noise stream), every logger message and the exit status
 # agree bit for bit. Then QuadrotorScenario alone on its random scenario (seeds 1-5, 40 s): every
-# step's reference, the seeded draw, bit for bit.
+# step's reference, the seeded draw, bit for bit. Then the four loops through the FMI 3.0 API of
+# the same binaries (the FMI 3.0 FMUs ship them as x86_64-windows and x86_64-linux), against the
+# FMI 2.0 trace bit for bit on both.
 #
 # Wine 8.0 (Debian 12) lacks bcryptprimitives.dll, which Rust's std imports; the test-only shim
 # tests/native/bcryptprimitives_shim.c is built beside the host exe (README, "The win64 binary").
@@ -126,7 +128,16 @@ other_scenario() {
     tr -d '\r' <"$3.raw" >"$3"
     return $rc
 }
+other_loop3() {
+    "${LIMIT[@]}" wine "$OUT/bin/fmu_smoke.exe" fmi3 "$(winpath "$DLL_C")" "$(winpath "$DLL_P")" "$STEPS" "$1" \
+        trace "$(winpath "$DLL_S")" >"$2.raw" 2>"$3.raw"
+    local rc=$?
+    tr -d '\r' <"$2.raw" >"$2"
+    tr -d '\r' <"$3.raw" >"$3"
+    return $rc
+}
 TAG=wine-test OTHER="win64 under Wine"
 if compare_all; then status=0; else status=1; fi
+compare_fmi3 || status=1
 "${LIMIT[@]}" wineserver -w
 exit $status
