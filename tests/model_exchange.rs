@@ -317,18 +317,11 @@ fn fmu_state_round_trip_and_refusal() {
         .any(|r| r.message.contains("no continuous states")));
 }
 
-/// FMI 3.0's Model Exchange on the same instance type: through `fmi3InstantiateModelExchange`
-/// and Event Mode into Continuous-Time Mode, 16 states, no event indicators, nothing discrete;
-/// the same RK4 as above on `fmi3SetContinuousStates` / `fmi3GetContinuousStateDerivatives`
-/// lands on FMI 2.0's Model Exchange states bit for bit.
-#[test]
-fn fmi3_model_exchange_equals_fmi2() {
-    use quadrotor_fmu::c_api3::*;
-    use quadrotor_fmu::fmi::types3::fmi3Status;
-    const OK3: fmi3Status = fmi3Status::fmi3OK;
+/// A Model Exchange instance of the plant through `fmi3InstantiateModelExchange`, logging off.
+fn me3_plant() -> quadrotor_fmu::fmi::types3::fmi3Instance {
     let token = std::ffi::CString::new(Plant::GUID).unwrap();
     let c = unsafe {
-        fmi3InstantiateModelExchange(
+        quadrotor_fmu::c_api3::fmi3InstantiateModelExchange(
             c"me3".as_ptr(),
             token.as_ptr(),
             std::ptr::null(),
@@ -339,6 +332,19 @@ fn fmi3_model_exchange_equals_fmi2() {
         )
     };
     assert!(!c.is_null());
+    c
+}
+
+/// FMI 3.0's Model Exchange on the same instance type: through `fmi3InstantiateModelExchange`
+/// and Event Mode into Continuous-Time Mode, 16 states, no event indicators, nothing discrete;
+/// the same RK4 as above on `fmi3SetContinuousStates` / `fmi3GetContinuousStateDerivatives`
+/// lands on FMI 2.0's Model Exchange states bit for bit.
+#[test]
+fn fmi3_model_exchange_equals_fmi2() {
+    use quadrotor_fmu::c_api3::*;
+    use quadrotor_fmu::fmi::types3::fmi3Status;
+    const OK3: fmi3Status = fmi3Status::fmi3OK;
+    let c = me3_plant();
     let thrust = vr::<Plant>("thrust");
     let tau_y = vr::<Plant>("tau_y");
     let (mut n, mut ni) = (0usize, 7usize);
@@ -509,18 +515,8 @@ fn a_null_out_argument_leaves_the_others_unwritten() {
         .iter()
         .any(|r| r.message.contains("argument terminateSimulation is NULL")));
 
-    let token = std::ffi::CString::new(Plant::GUID).unwrap();
     let me3 = || unsafe {
-        let c = fmi3InstantiateModelExchange(
-            c"me3".as_ptr(),
-            token.as_ptr(),
-            std::ptr::null(),
-            0,
-            0,
-            std::ptr::null_mut(),
-            None,
-        );
-        assert!(!c.is_null());
+        let c = me3_plant();
         assert_eq!(
             fmi3EnterInitializationMode(c, 0, 0.0, 0.0, 0, 0.0),
             fmi3Status::fmi3OK
