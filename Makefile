@@ -34,7 +34,9 @@ dist: venv
 	./build-fmu --platforms auto
 	$(PY) scripts/build_dist.py --out dist
 
-test: setup lint rust-test embedded pil fmu memcheck wine-test aarch64-test fuzz-smoke python-test
+# The no_std build of quadcore for the flight board (make embedded) is in pil: the firmware builds
+# quadcore without std for $(EMBEDDED_TARGET), as make embedded does, and runs it.
+test: setup lint rust-test pil fmu memcheck wine-test aarch64-test fuzz-smoke python-test
 
 setup: system toolchain venv mdbook
 
