@@ -142,7 +142,7 @@ lint:
 	cargo clippy --workspace --all-targets --all-features -- -D warnings
 	cargo clippy -p quadrotor-fmu --lib -- -D warnings  # the shipped binary's feature set
 	cd crates/fmi-import-check && cargo fmt --check && \
-	  cargo clippy --locked --release --target-dir ../../target/fmi-import-check -- -D warnings
+	  cargo clippy --locked --target-dir ../../target/fmi-import-check -- -D warnings
 
 rust-test:
 	cargo test --workspace --all-features

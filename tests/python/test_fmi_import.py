@@ -24,10 +24,12 @@ FMU_DIR = ROOT / "target" / "fmu"
 def checker() -> Path:
     if not (FMU_DIR / "fmi3" / "QuadrotorPlant.fmu").is_file():
         pytest.fail(f"{FMU_DIR}/fmi3 missing: run ./build-fmu")
-    subprocess.run(["cargo", "build", "--locked", "--release", "--manifest-path",
+    # The dev profile, as make lint's clippy of the crate, so that the two share their build
+    # scripts (bindgen): 2000 steps of a loop whose arithmetic is in the FMUs need no optimiser.
+    subprocess.run(["cargo", "build", "--locked", "--manifest-path",
                     str(CRATE / "Cargo.toml"), "--target-dir", str(TARGET)],
                    check=True, timeout=1200)
-    return TARGET / "release" / "fmi-import-check"
+    return TARGET / "debug" / "fmi-import-check"
 
 
 def test_rust_fmi_runs_both_versions_and_agrees_with_fmpy(checker):
