@@ -418,6 +418,25 @@ impl Instance {
         }
     }
 
+    /// Write `v` to every out-argument of `outs` (`(pointer, name)`), or, if one is NULL, report
+    /// it and write none ([`Instance::refuse_null_outs`]).
+    ///
+    /// # Safety
+    /// Each pointer must be NULL or valid for a write.
+    pub(crate) unsafe fn write_outs<T: Copy>(&self, outs: &[(*mut T, &str)], v: T) -> Status {
+        for &(p, what) in outs {
+            if p.is_null() {
+                return null_arg(&self.ctx, what);
+            }
+        }
+        for &(p, _) in outs {
+            // SAFETY: non-NULL (checked above) and, per this function's contract, valid for a
+            // write.
+            unsafe { p.write(v) };
+        }
+        Status::Ok
+    }
+
     /// Write `v` to `p` (an FMI out-argument), or report NULL.
     ///
     /// # Safety
@@ -1230,15 +1249,10 @@ pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
     unsafe {
         guard(c, &st::COMPLETED_INTEGRATOR_STEP, |i| {
             let outs = [
-                (enterEventMode.is_null(), "enterEventMode"),
-                (terminateSimulation.is_null(), "terminateSimulation"),
+                (enterEventMode, "enterEventMode"),
+                (terminateSimulation, "terminateSimulation"),
             ];
-            match i.refuse_null_outs(&outs) {
-                Status::Ok => i
-                    .write_out(enterEventMode, fmi2False, "enterEventMode")
-                    .max(i.write_out(terminateSimulation, fmi2False, "terminateSimulation")),
-                refused => refused,
-            }
+            i.write_outs(&outs, fmi2False)
         })
     }
 }

@@ -828,14 +828,14 @@ pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
             ];
             let [a, b, c, d, e] = flags.map(|(p, what)| (p.is_null(), what));
             let outs = [a, b, c, d, e, (nextEventTime.is_null(), "nextEventTime")];
-            let mut s = i.refuse_null_outs(&outs);
-            if s != Status::Ok {
-                return s;
+            match i.refuse_null_outs(&outs) {
+                Status::Ok => i.write_outs(&flags, false).max(i.write_out(
+                    nextEventTime,
+                    0.0,
+                    "nextEventTime",
+                )),
+                refused => refused,
             }
-            for (p, what) in flags {
-                s = s.max(i.write_out(p, false, what));
-            }
-            s.max(i.write_out(nextEventTime, 0.0, "nextEventTime"))
         })
     }
 }
@@ -861,15 +861,10 @@ pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
     unsafe {
         g(instance, &st::COMPLETED_INTEGRATOR_STEP, |i| {
             let outs = [
-                (enterEventMode.is_null(), "enterEventMode"),
-                (terminateSimulation.is_null(), "terminateSimulation"),
+                (enterEventMode, "enterEventMode"),
+                (terminateSimulation, "terminateSimulation"),
             ];
-            match i.refuse_null_outs(&outs) {
-                Status::Ok => i
-                    .write_out(enterEventMode, false, "enterEventMode")
-                    .max(i.write_out(terminateSimulation, false, "terminateSimulation")),
-                refused => refused,
-            }
+            i.write_outs(&outs, false)
         })
     }
 }
