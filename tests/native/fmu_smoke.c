@@ -22,10 +22,12 @@
  * `fmu_smoke fmi3 <controller lib> ...` runs the same, with the same arguments, through the FMI 3.0
  * API of the libraries (fmi3InstantiateCoSimulation, fmi3Get/SetFloat64, fmi3SetInt32, fmi3DoStep;
  * the value references are FMI 2.0's, docs/interface.md) and its non-variadic logger: its trace
- * is the FMI 2.0 one bit for bit (tests/native/aarch64-compare.sh compares them).
+ * is the FMI 2.0 one bit for bit (compare_fmi3 in tests/native/compare-lib.sh, for the win64 and
+ * aarch64 binaries).
  */
 #include <inttypes.h>
 #include <stdarg.h>
+#include <stdbool.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -61,14 +63,18 @@ typedef fmi2Status (*RealIO)(fmi2Component, const fmi2ValueReference *, size_t, 
 typedef fmi2Status (*DoStep)(fmi2Component, double, double, int);
 typedef fmi2Status (*IntIn)(fmi2Component, const fmi2ValueReference *, size_t, const int *);
 
-/* FMI 3.0 (fmi3FunctionTypes.h): the same status codes, instances, value references. */
+/* FMI 3.0 (fmi3PlatformTypes.h, fmi3FunctionTypes.h): the same status codes, instances and value
+ * references; fmi3Boolean is C's bool, fmi3Int32 int32_t. */
+typedef bool fmi3Boolean;
 typedef void (*fmi3LogMessage)(void *, fmi2Status, const char *, const char *);
-typedef void *(*Instantiate3)(const char *, const char *, const char *, int, int, int, int,
-                              const fmi2ValueReference *, size_t, void *, fmi3LogMessage, void *);
-typedef fmi2Status (*Enter3)(void *, int, double, double, int, double);
+typedef void *(*Instantiate3)(const char *, const char *, const char *, fmi3Boolean, fmi3Boolean,
+                              fmi3Boolean, fmi3Boolean, const fmi2ValueReference *, size_t, void *,
+                              fmi3LogMessage, void *);
+typedef fmi2Status (*Enter3)(void *, fmi3Boolean, double, double, fmi3Boolean, double);
 typedef fmi2Status (*Float64IO)(void *, const fmi2ValueReference *, size_t, double *, size_t);
-typedef fmi2Status (*Int32In)(void *, const fmi2ValueReference *, size_t, const int *, size_t);
-typedef fmi2Status (*DoStep3)(void *, double, double, int, int *, int *, int *, double *);
+typedef fmi2Status (*Int32In)(void *, const fmi2ValueReference *, size_t, const int32_t *, size_t);
+typedef fmi2Status (*DoStep3)(void *, double, double, fmi3Boolean, fmi3Boolean *, fmi3Boolean *,
+                              fmi3Boolean *, double *);
 
 static int messages = 0;
 static void logger(void *env, const char *inst, fmi2Status s, const char *cat, const char *fmt, ...) {
@@ -154,11 +160,13 @@ static void logger3(void *env, fmi2Status s, const char *cat, const char *messag
 
 /* The calls of the loop below, through whichever API `a` holds. */
 static fmi2Component api_instantiate(struct Api *a, const char *name, const char *guid) {
-    if (a->v3) return a->instantiate3(name, guid, NULL, 0, 1, 0, 0, NULL, 0, (void *)name, logger3, NULL);
+    if (a->v3)
+        return a->instantiate3(name, guid, NULL, false, true, false, false, NULL, 0, (void *)name,
+                               logger3, NULL);
     return a->instantiate(name, 1 /* fmi2CoSimulation */, guid, NULL, &callbacks, 0, 1);
 }
 static fmi2Status api_initialise(struct Api *a, fmi2Component c) {
-    if (a->v3) return a->enter3(c, 0, 0.0, 0.0, 0, 0.0) ? 3 : a->exit(c);
+    if (a->v3) return a->enter3(c, false, 0.0, 0.0, false, 0.0) ? 3 : a->exit(c);
     return a->setup(c, 0, 0.0, 0.0, 0, 0.0) || a->enter(c) ? 3 : a->exit(c);
 }
 static fmi2Status api_get(struct Api *a, fmi2Component c, const fmi2ValueReference *vr, size_t n, double *v) {
@@ -168,13 +176,14 @@ static fmi2Status api_set(struct Api *a, fmi2Component c, const fmi2ValueReferen
     return a->v3 ? a->set3(c, vr, n, (double *)v, n) : a->set(c, vr, n, (double *)v);
 }
 static fmi2Status api_set_int(struct Api *a, fmi2Component c, const fmi2ValueReference *vr, const int *v) {
-    return a->v3 ? a->set_int3(c, vr, 1, v, 1) : a->set_int(c, vr, 1, v);
+    int32_t v3 = (int32_t)*v;
+    return a->v3 ? a->set_int3(c, vr, 1, &v3, 1) : a->set_int(c, vr, 1, v);
 }
 static fmi2Status api_step(struct Api *a, fmi2Component c, double t, double h) {
     if (a->v3) {
-        int event = 0, stop = 0, early = 0;
+        fmi3Boolean event = false, stop = false, early = false;
         double last = 0.0;
-        fmi2Status s = a->step3(c, t, h, 1, &event, &stop, &early, &last);
+        fmi2Status s = a->step3(c, t, h, true, &event, &stop, &early, &last);
         return s == 0 && (event || stop || early || last != t + h) ? 3 : s;
     }
     return a->step(c, t, h, 1);
