@@ -150,10 +150,11 @@ rust-test:
 	cargo build --release --features quadsim --bin quadsim
 
 # On every core (pytest-xdist; PYTEST_WORKERS=0 runs them in this process), each test file on one
-# worker, so that a module's fixtures are built once: 200 s instead of 420 s on 2 cores.
+# worker, so that a module's fixtures are built once: 200 s instead of 420 s on 2 cores once
+# everything is built. The 15 slowest tests are listed at the end.
 PYTEST_WORKERS ?= auto
 python-test: venv fmu bench-fmu mdbook
-	$(PY) -m pytest -q -n $(PYTEST_WORKERS) --dist loadfile tests/python
+	$(PY) -m pytest -q -n $(PYTEST_WORKERS) --dist loadfile --durations=15 tests/python
 
 # The FMU Compliance Checker's CS and ME runs (tests/python/test_compliance_checker.py) with a
 # checker you built: make fmucheck FMUCHK=/path/to/fmuCheck.linux64. It is not on any package
