@@ -112,30 +112,21 @@ else
     fail "the exe alone failed otherwise: $(tail -1 "$OUT/run/noshim.err")"
 fi
 
-# Wine's console output ends lines with \r\n.
-other_loop() {
-    "${LIMIT[@]}" wine "$OUT/bin/fmu_smoke.exe" "$(winpath "$DLL_C")" "$(winpath "$DLL_P")" "$STEPS" "$1" trace \
-        "$(winpath "$DLL_S")" >"$2.raw" 2>"$3.raw"
+# `wine_host OUT ERR ARG...`: the host exe under Wine, stdout to OUT and stderr to ERR, with the
+# \r\n line ends of Wine's console output made \n.
+wine_host() {
+    local out=$1 err=$2
+    shift 2
+    "${LIMIT[@]}" wine "$OUT/bin/fmu_smoke.exe" "$@" >"$out.raw" 2>"$err.raw"
     local rc=$?
-    tr -d '\r' <"$2.raw" >"$2"
-    tr -d '\r' <"$3.raw" >"$3"
+    tr -d '\r' <"$out.raw" >"$out"
+    tr -d '\r' <"$err.raw" >"$err"
     return $rc
 }
-other_scenario() {
-    "${LIMIT[@]}" wine "$OUT/bin/fmu_smoke.exe" scenario "$(winpath "$DLL_R")" 40000 "$1" >"$2.raw" 2>"$3.raw"
-    local rc=$?
-    tr -d '\r' <"$2.raw" >"$2"
-    tr -d '\r' <"$3.raw" >"$3"
-    return $rc
-}
-other_loop3() {
-    "${LIMIT[@]}" wine "$OUT/bin/fmu_smoke.exe" fmi3 "$(winpath "$DLL_C")" "$(winpath "$DLL_P")" "$STEPS" "$1" \
-        trace "$(winpath "$DLL_S")" >"$2.raw" 2>"$3.raw"
-    local rc=$?
-    tr -d '\r' <"$2.raw" >"$2"
-    tr -d '\r' <"$3.raw" >"$3"
-    return $rc
-}
+W_C=$(winpath "$DLL_C") W_P=$(winpath "$DLL_P") W_S=$(winpath "$DLL_S") W_R=$(winpath "$DLL_R")
+other_loop() { wine_host "$2" "$3" "$W_C" "$W_P" "$STEPS" "$1" trace "$W_S"; }
+other_loop3() { wine_host "$2" "$3" fmi3 "$W_C" "$W_P" "$STEPS" "$1" trace "$W_S"; }
+other_scenario() { wine_host "$2" "$3" scenario "$W_R" 40000 "$1"; }
 TAG=wine-test OTHER="win64 under Wine"
 if compare_all; then status=0; else status=1; fi
 compare_fmi3 || status=1
