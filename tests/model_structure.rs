@@ -296,6 +296,38 @@ fn unseen(declared: &Deps, observed: &Deps) -> BTreeSet<&'static str> {
 /// with a declared dependency not seen yet, until all are seen or this many trials were run.
 const MAX_TRIALS: usize = 200_000;
 
+/// The observers' sampling loop: `trials` trials of `trial` on random valid models of `M`, then,
+/// while a dependency in `declared` is still unseen, more, up to `max_trials`. `trial` gets the
+/// model, the generator, what it may skip (`wanted(name)`: every known in the first `trials`
+/// trials, afterwards only those with an unseen dependency) and `observed` to record into; it
+/// returns whether the trial counts (false: its model was unusable, draw another).
+fn sample<M: Model>(
+    declared: &Deps,
+    trials: usize,
+    max_trials: usize,
+    seed: u64,
+    mut trial: impl FnMut(M, &mut Rng, &dyn Fn(&str) -> bool, &mut Deps) -> bool,
+) -> Deps {
+    let sets = exponent_sets();
+    let mut rng = Rng(seed);
+    let mut observed = BTreeMap::new();
+    let mut done = 0;
+    loop {
+        let targets = unseen(declared, &observed);
+        if done >= max_trials || (done >= trials && targets.is_empty()) {
+            break;
+        }
+        let Some(m) = random_model::<M>(&mut rng, &sets) else {
+            continue;
+        };
+        let wanted = |name: &str| done < trials || targets.contains(name);
+        if trial(m, &mut rng, &wanted, &mut observed) {
+            done += 1;
+        }
+    }
+    observed
+}
+
 /// As in Initialization Mode: parameters applied, outputs updated from the current inputs.
 fn initialized<M: Model>(mut m: M) -> Option<M> {
     m.apply_parameters().ok()?;
@@ -341,35 +373,30 @@ fn observe_initial_unknowns_of<M: Model>(
         .iter()
         .filter(|v| matches!(v.causality, Causality::Input | Causality::Parameter))
         .collect();
-    let sets = exponent_sets();
-    let mut rng = Rng(seed);
-    let mut observed = BTreeMap::new();
-    let mut done = 0;
-    loop {
-        let targets = unseen(&declared, &observed);
-        if done >= max_trials || (done >= trials && targets.is_empty()) {
-            break;
-        }
-        let Some(mut base) = random_model::<M>(&mut rng, &sets) else {
-            continue;
-        };
-        base.setup_experiment(rng.uniform(0.0, 30.0));
-        let Some(base_out) = initialized(base.clone()) else {
-            continue;
-        };
-        for k in &knowns {
-            if done >= trials && !targets.contains(k.name) {
-                continue;
-            }
-            let Some(p) = perturb(&base, k, &mut rng) else {
-                continue;
+    let observed = sample::<M>(
+        &declared,
+        trials,
+        max_trials,
+        seed,
+        |mut base, rng, wanted, observed| {
+            base.setup_experiment(rng.uniform(0.0, 30.0));
+            let Some(base_out) = initialized(base.clone()) else {
+                return false;
             };
-            if let Some(p) = initialized(p) {
-                record(&base_out, &p, &unknowns, k.name, &mut observed);
+            for k in &knowns {
+                if !wanted(k.name) {
+                    continue;
+                }
+                let Some(p) = perturb(&base, k, rng) else {
+                    continue;
+                };
+                if let Some(p) = initialized(p) {
+                    record(&base_out, &p, &unknowns, k.name, observed);
+                }
             }
-        }
-        done += 1;
-    }
+            true
+        },
+    );
     (declared, observed)
 }
 
@@ -388,61 +415,53 @@ fn observe_outputs<M: Model>(trials: usize, seed: u64) -> (Deps, Deps) {
         .filter(|v| v.causality == Causality::Input)
         .collect();
     let pose: BTreeSet<&str> = ["x", "y", "z", "phi", "theta", "psi"].into();
-    let sets = exponent_sets();
-    let mut rng = Rng(seed);
-    let mut observed = BTreeMap::new();
-    let mut done = 0;
-    'trial: loop {
-        let targets = unseen(&declared, &observed);
-        if done >= MAX_TRIALS || (done >= trials && targets.is_empty()) {
-            break;
-        }
-        let Some(mut m) = random_model::<M>(&mut rng, &sets) else {
-            continue;
-        };
-        m.setup_experiment(0.0);
-        let h = 1e-3;
-        let steps = rng.below(6);
-        let mut last = Vec::new();
-        for k in 0..steps {
-            last = inputs
-                .iter()
-                .map(|v| draw(v, get(v, &m), &mut rng))
-                .collect();
-            for (v, x) in inputs.iter().zip(&last) {
-                set(v, &mut m, *x);
+    let observed = sample::<M>(
+        &declared,
+        trials,
+        MAX_TRIALS,
+        seed,
+        |mut m, rng, wanted, observed| {
+            m.setup_experiment(0.0);
+            let h = 1e-3;
+            let steps = rng.below(6);
+            let mut last = Vec::new();
+            for k in 0..steps {
+                last = inputs.iter().map(|v| draw(v, get(v, &m), rng)).collect();
+                for (v, x) in inputs.iter().zip(&last) {
+                    set(v, &mut m, *x);
+                }
+                if m.update_outputs().is_err() || m.do_step(k as f64 * h, h).is_err() {
+                    return false;
+                }
             }
-            if m.update_outputs().is_err() || m.do_step(k as f64 * h, h).is_err() {
-                continue 'trial;
+            // The inputs at this communication point: new ones, or the pose held from the last step.
+            let hold = steps > 0 && rng.chance(0.4);
+            for (i, v) in inputs.iter().enumerate() {
+                let x = if hold && pose.contains(v.name) {
+                    last[i]
+                } else {
+                    draw(v, get(v, &m), rng)
+                };
+                set(v, &mut m, x);
             }
-        }
-        // The inputs at this communication point: new ones, or the pose held from the last step.
-        let hold = steps > 0 && rng.chance(0.4);
-        for (i, v) in inputs.iter().enumerate() {
-            let x = if hold && pose.contains(v.name) {
-                last[i]
-            } else {
-                draw(v, get(v, &m), &mut rng)
-            };
-            set(v, &mut m, x);
-        }
-        let mut base = m.clone();
-        if base.update_outputs().is_err() {
-            continue;
-        }
-        for k in &inputs {
-            if done >= trials && !targets.contains(k.name) {
-                continue;
+            let mut base = m.clone();
+            if base.update_outputs().is_err() {
+                return false;
             }
-            let Some(mut p) = perturb(&m, k, &mut rng) else {
-                continue;
-            };
-            if p.update_outputs().is_ok() {
-                record(&base, &p, &outputs, k.name, &mut observed);
+            for k in &inputs {
+                if !wanted(k.name) {
+                    continue;
+                }
+                let Some(mut p) = perturb(&m, k, rng) else {
+                    continue;
+                };
+                if p.update_outputs().is_ok() {
+                    record(&base, &p, &outputs, k.name, observed);
+                }
             }
-        }
-        done += 1;
-    }
+            true
+        },
+    );
     (declared, observed)
 }
 
@@ -457,52 +476,46 @@ fn observe_derivatives<M: Model>(trials: usize, seed: u64) -> (Deps, Deps) {
         .iter()
         .filter(|v| v.causality == Causality::Input)
         .collect();
-    let sets = exponent_sets();
-    let mut rng = Rng(seed);
-    let mut observed = BTreeMap::new();
-    let mut done = 0;
-    loop {
-        let targets = unseen(&declared, &observed);
-        if done >= MAX_TRIALS || (done >= trials && targets.is_empty()) {
-            break;
-        }
-        let Some(mut base) = random_model::<M>(&mut rng, &sets) else {
-            continue;
-        };
-        // Inputs over a wider range than the output checks draw (up to 1e3: rotor-speed
-        // commands between the rotor limits, not only clamped at the lower one).
-        for k in &inputs {
-            if let Value::Real(_) = get(k, &base) {
-                let v = rng.uniform(-1.0, 1.0) * 10f64.powf(rng.uniform(-2.0, 3.0));
-                set(k, &mut base, Value::Real(v));
+    let observed = sample::<M>(
+        &declared,
+        trials,
+        MAX_TRIALS,
+        seed,
+        |mut base, rng, wanted, observed| {
+            // Inputs over a wider range than the output checks draw (up to 1e3: rotor-speed
+            // commands between the rotor limits, not only clamped at the lower one).
+            for k in &inputs {
+                if let Value::Real(_) = get(k, &base) {
+                    let v = rng.uniform(-1.0, 1.0) * 10f64.powf(rng.uniform(-2.0, 3.0));
+                    set(k, &mut base, Value::Real(v));
+                }
             }
-        }
-        let mut x = vec![0.0; states.len()];
-        base.continuous_states(&mut x);
-        for xi in x.iter_mut() {
-            *xi += rng.uniform(-1.0, 1.0) * (xi.abs() * 0.2 + 0.5);
-        }
-        base.set_continuous_states(&x);
-        for k in &inputs {
-            if done >= trials && !targets.contains(k.name) {
-                continue;
+            let mut x = vec![0.0; states.len()];
+            base.continuous_states(&mut x);
+            for xi in x.iter_mut() {
+                *xi += rng.uniform(-1.0, 1.0) * (xi.abs() * 0.2 + 0.5);
             }
-            if let Some(p) = perturb(&base, k, &mut rng) {
-                record(&base, &p, &derivatives, k.name, &mut observed);
+            base.set_continuous_states(&x);
+            for k in &inputs {
+                if wanted(k.name) {
+                    if let Some(p) = perturb(&base, k, rng) {
+                        record(&base, &p, &derivatives, k.name, observed);
+                    }
+                }
             }
-        }
-        for (i, s) in states.iter().enumerate() {
-            if done >= trials && !targets.contains(s.state) {
-                continue;
+            for (i, s) in states.iter().enumerate() {
+                if !wanted(s.state) {
+                    continue;
+                }
+                let mut y = x.clone();
+                y[i] += (y[i].abs() * 0.1 + 0.1) * rng.uniform(0.5, 1.0);
+                let mut p = base.clone();
+                p.set_continuous_states(&y);
+                record(&base, &p, &derivatives, s.state, observed);
             }
-            let mut y = x.clone();
-            y[i] += (y[i].abs() * 0.1 + 0.1) * rng.uniform(0.5, 1.0);
-            let mut p = base.clone();
-            p.set_continuous_states(&y);
-            record(&base, &p, &derivatives, s.state, &mut observed);
-        }
-        done += 1;
-    }
+            true
+        },
+    );
     (declared, observed)
 }
 
